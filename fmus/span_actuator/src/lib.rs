@@ -1,0 +1,1 @@
+//! SpanActuator FMU (adapter).
