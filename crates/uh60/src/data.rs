@@ -70,3 +70,10 @@ pub const SPAN_MORPHING_REFERENCE: &str = include_str!("../data/span_morphing_re
 pub const TRIM_GENHEL_TM85890_TABLE4: &str = include_str!("../data/trim_genhel_tm85890_table4.csv");
 /// `data/uh60a_genhel_parameters.toml`
 pub const UH60A_GENHEL_PARAMETERS: &str = include_str!("../data/uh60a_genhel_parameters.toml");
+
+/// A data file that does not parse or lacks a value the model needs.
+#[derive(Debug, thiserror::Error)]
+pub enum DataError {
+    #[error("data file {file}: {reason}")]
+    Invalid { file: &'static str, reason: String },
+}
