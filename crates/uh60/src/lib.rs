@@ -25,4 +25,9 @@ pub mod rigid_body;
 pub mod tail_rotor;
 pub mod vehicle;
 
+// Trim, linearisation and multi-blade coordinates.
+pub mod linearize;
+pub mod mbc;
+pub mod trim;
+
 pub use loads::{Loads, Vec3};
