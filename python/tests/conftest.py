@@ -1,0 +1,42 @@
+"""Shared fixtures: the packed artefacts in dist/ (built by `cargo run --release --bin pack`)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from harness.fmi2 import UnpackedFmu, unpack_fmu
+from harness.paths import DIST_DIR, dist_fmus
+
+PACK_HINT = "run `cargo run --release --bin pack` from the repository root (scripts/test-all.sh does)"
+
+
+def require(path: Path) -> Path:
+    if not path.is_file():
+        pytest.fail(f"{path} is missing: {PACK_HINT}", pytrace=False)
+    return path
+
+
+@pytest.fixture(scope="session")
+def dist_fmu_paths() -> list[Path]:
+    fmus = dist_fmus()
+    if not fmus:
+        pytest.fail(f"no FMU in {DIST_DIR}: {PACK_HINT}", pytrace=False)
+    return fmus
+
+
+@pytest.fixture(scope="session")
+def actuator_fmu() -> Path:
+    return require(DIST_DIR / "SpanActuator.fmu")
+
+
+@pytest.fixture(scope="session")
+def demo_ssp() -> Path:
+    return require(DIST_DIR / "SpanActuatorDemo.ssp")
+
+
+@pytest.fixture(scope="session")
+def actuator(actuator_fmu: Path, tmp_path_factory: pytest.TempPathFactory) -> UnpackedFmu:
+    """The actuator FMU unzipped once per session (for the raw ctypes tests)."""
+    return unpack_fmu(actuator_fmu, tmp_path_factory.mktemp("SpanActuator"))

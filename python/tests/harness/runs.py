@@ -1,0 +1,43 @@
+"""Master runs in child processes, memoised for the session (several tests compare the same runs)."""
+
+from __future__ import annotations
+
+import functools
+import json
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from harness.drive import OUTPUTS
+from harness.subproc import run_json
+
+
+def _to_arrays(rows: dict) -> dict[str, np.ndarray]:
+    return {k: np.asarray(v, dtype=float) for k, v in rows.items()}
+
+
+@functools.lru_cache(maxsize=None)
+def _fmu_run(master: str, fmu: str, params_json: str, step_s: float, stop_s: float) -> dict:
+    with tempfile.TemporaryDirectory() as tmp:
+        rows = run_json("harness.masters", [
+            master, "--fmu", fmu, "--params", params_json, "--outputs", ",".join(OUTPUTS),
+            "--step", repr(step_s), "--stop", repr(stop_s)], Path(tmp) / "out.json")  # fmt: skip
+    return _to_arrays(rows)
+
+
+@functools.lru_cache(maxsize=None)
+def _ssp_run(master: str, ssp: str, set_name: str, step_s: float, stop_s: float) -> dict:
+    with tempfile.TemporaryDirectory() as tmp:
+        rows = run_json("harness.masters", [
+            master, "--ssp", ssp, "--set", set_name, "--outputs", ",".join(OUTPUTS),
+            "--step", repr(step_s), "--stop", repr(stop_s)], Path(tmp) / "out.json")  # fmt: skip
+    return _to_arrays(rows)
+
+
+def fmu_run(master: str, fmu: Path, params: dict, step_s: float, stop_s: float) -> dict:
+    return _fmu_run(master, str(fmu), json.dumps(params, sort_keys=True), step_s, stop_s)
+
+
+def ssp_run(master: str, ssp: Path, set_name: str, step_s: float, stop_s: float) -> dict:
+    return _ssp_run(master, str(ssp), set_name, step_s, stop_s)

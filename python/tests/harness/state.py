@@ -1,0 +1,109 @@
+"""FMU state across processes.
+
+  save    <dir> --state-file F --out R : run to the split step, serialize the state to F, then
+                                         continue (the uninterrupted trajectory) and also replay
+                                         the rest after fmi2SetFMUstate in the same process
+  restore <dir> --state-file F --out R : fresh process and instance: deserialize F, set it,
+                                         continue from the split step
+  refuse  <dir> --state-file F --mode M --out R : deserialize damaged bytes (M: flip-middle,
+                                         flip-last, truncate-1, truncate-half, empty)
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from harness import drive
+from harness.fmi2 import OK, Fmi2Library, Instance, read_unpacked
+
+H_S = 0.05
+SPLIT_STEP = 900  # 45 s: in the middle of the ramp, where the state matters
+N_STEPS = 1800  # 90 s
+PARAMS = {"profile.startTime": 20.0, "limits.rate": 0.025}  # the rate limit is active at the split
+
+
+def _instance(fmu, lib) -> Instance:
+    inst = Instance(lib, fmu.guid, fmu.resource_uri, name="state")
+    drive.start(fmu, inst, PARAMS)
+    return inst
+
+
+def save(fmu, lib, state_file: Path) -> dict:
+    inst = _instance(fmu, lib)
+    before = drive.steps(fmu, inst, 0, SPLIT_STEP, H_S)
+    status, state = inst.get_state()
+    assert status == OK, inst.logger.messages()
+    status, data = inst.serialize(state)
+    assert status == OK and data, inst.logger.messages()
+    state_file.write_bytes(data)
+    uninterrupted = drive.steps(fmu, inst, SPLIT_STEP, N_STEPS, H_S)
+    assert inst.set_state(state) == OK, inst.logger.messages()
+    replayed = drive.steps(fmu, inst, SPLIT_STEP, N_STEPS, H_S)
+    assert inst.free_state(state) == OK
+    inst.free()
+    return {"before": before, "uninterrupted": uninterrupted, "replayed": replayed,
+            "size": len(data)}  # fmt: skip
+
+
+def restore(fmu, lib, state_file: Path) -> dict:
+    inst = _instance(fmu, lib)
+    status, state = inst.deserialize(state_file.read_bytes())
+    assert status == OK, inst.logger.messages()
+    assert inst.set_state(state) == OK, inst.logger.messages()
+    restored = drive.steps(fmu, inst, SPLIT_STEP, N_STEPS, H_S)
+    inst.free_state(state)
+    inst.free()
+    return {"restored": restored}
+
+
+def damage(data: bytes, mode: str) -> bytes:
+    if mode == "flip-middle":
+        i = len(data) // 2
+        return data[:i] + bytes([data[i] ^ 0x5A]) + data[i + 1:]
+    if mode == "flip-last":
+        return data[:-1] + bytes([data[-1] ^ 0x01])
+    if mode == "truncate-1":
+        return data[:-1]
+    if mode == "truncate-half":
+        return data[: len(data) // 2]
+    if mode == "empty":
+        return b""
+    raise ValueError(mode)
+
+
+def refuse(fmu, lib, state_file: Path, mode: str) -> dict:
+    inst = _instance(fmu, lib)
+    status, state = inst.deserialize(damage(state_file.read_bytes(), mode))
+    result = {"deserialize": status, "set": None}
+    if status == OK:  # it should not be, but then see whether the bogus state is accepted
+        result["set"] = inst.set_state(state)
+    result["log"] = [r.__dict__ for r in inst.logger.records]
+    inst.free()
+    return result
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser()
+    p.add_argument("action", choices=["save", "restore", "refuse"])
+    p.add_argument("root", type=Path)
+    p.add_argument("--state-file", type=Path, required=True)
+    p.add_argument("--mode")
+    p.add_argument("--out", type=Path, required=True)
+    a = p.parse_args(argv)
+    fmu = read_unpacked(a.root)
+    lib = Fmi2Library(fmu.so_path)
+    if a.action == "save":
+        result = save(fmu, lib, a.state_file)
+    elif a.action == "restore":
+        result = restore(fmu, lib, a.state_file)
+    else:
+        result = refuse(fmu, lib, a.state_file, a.mode)
+    a.out.write_text(json.dumps(result))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

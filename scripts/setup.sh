@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Idempotent machine setup: system library for ecospy, the Python venv, the Rust toolchain parts.
+# Safe to run repeatedly; every step is skipped when already satisfied.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+
+say() { printf '[setup] %s\n' "$*"; }
+die() { printf '[setup] ERROR: %s\n' "$*" >&2; exit 1; }
+
+# 1. libtbb.so.12: ecospy's native library links against it (Debian package libtbb12).
+if ldconfig -p | grep -q 'libtbb\.so\.12'; then
+    say "libtbb.so.12 present"
+else
+    command -v apt-get >/dev/null || die "libtbb.so.12 missing and apt-get not available"
+    SUDO=""
+    if [ "$(id -u)" -ne 0 ]; then
+        command -v sudo >/dev/null || die "need root (or sudo) to install libtbb12"
+        SUDO="sudo"
+    fi
+    say "installing libtbb12"
+    $SUDO apt-get update -qq || die "apt-get update failed"
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq libtbb12 >/dev/null \
+        || die "apt-get install libtbb12 failed"
+    ldconfig -p | grep -q 'libtbb\.so\.12' || die "libtbb.so.12 still not found after install"
+fi
+
+# 2. Python venv with the pinned requirements, rebuilt when requirements.txt changes.
+REQ="python/requirements.txt"
+STAMP=".venv/.requirements.sha256"
+PY="${PYTHON:-python3}"
+command -v "$PY" >/dev/null || die "$PY not found"
+WANT="$(sha256sum "$REQ" | cut -d' ' -f1)"
+HAVE="$(cat "$STAMP" 2>/dev/null || true)"
+if [ -x .venv/bin/python ] && [ "$WANT" = "$HAVE" ]; then
+    say ".venv up to date"
+else
+    say "creating .venv from $REQ"
+    rm -rf .venv
+    "$PY" -m venv .venv || die "python venv creation failed"
+    .venv/bin/python -m pip install -q -r "$REQ" || die "pip install -r $REQ failed"
+    echo "$WANT" > "$STAMP"
+fi
+
+# 3. Rust toolchain: cargo plus the clippy and rustfmt components used by test-all.sh.
+command -v cargo >/dev/null || die "cargo not found (install the Rust toolchain with rustup)"
+for comp in clippy rustfmt; do
+    if ! cargo "${comp/rustfmt/fmt}" --version >/dev/null 2>&1; then
+        command -v rustup >/dev/null || die "cargo $comp missing and rustup not available"
+        say "adding rustup component $comp"
+        rustup component add "$comp" || die "rustup component add $comp failed"
+    fi
+done
+say "cargo $(cargo --version | cut -d' ' -f2), python $(.venv/bin/python -c 'import sys; print(sys.version.split()[0])')"
