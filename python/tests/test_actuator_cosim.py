@@ -9,6 +9,9 @@ Tolerances, and why:
   in it.
 - RATE_LIMITED_TOL_M = 1e-9 m while the rate limit acts: the output is then a sum of up to 3600
   steps of rate*h, each rounded (3600 * 2.2e-16 * 9 m ~ 7e-12 m); 1e-9 m bounds that with margin.
+- RATE_TOL_M_PER_S = 2 * RADIUS_TOL_M / h between masters: a rate formed as a change over one
+  step divides the radius round-off by h (seen: ecos accumulates its time as t += h, so its
+  communication points drift by ulps from k*h and a ramp corner moves by ~1e-14 m).
 - The radius rate may be the analytic derivative or the change over the last step divided by h;
   the two differ by at most h * max|d2R/dt2| / 2 (Taylor), so the rate is checked against the
   finite difference of the radius within h * max|d2R/dt2| + 1e-9 m/s.
@@ -27,6 +30,9 @@ STEP_S = 0.05  # exactly 50 000 000 ns for libcosim
 STOP_S = 180.0
 RADIUS_TOL_M = 1e-12
 RATE_LIMITED_TOL_M = 1e-9
+RATE_TOL_M_PER_S = 2 * RADIUS_TOL_M / STEP_S
+TOLERANCES = {"rotor.radius": RADIUS_TOL_M, "profile.commandedRadius": RADIUS_TOL_M,
+              "rotor.radiusRate": RATE_TOL_M_PER_S}  # fmt: skip
 
 # The spec's start values (fmi.md / task contract), in SI units: 26.8 ft, 22.8 ft, 31.5 ft.
 SPEC_STARTS = {
@@ -110,8 +116,8 @@ def test_masters_agree(case: str, actuator_fmu) -> None:
     ref = step_rows(runs.fmu_run("fmpy", actuator_fmu, CASES[case], STEP_S, STOP_S))
     for master in MASTERS[1:]:
         other = step_rows(runs.fmu_run(master, actuator_fmu, CASES[case], STEP_S, STOP_S))
-        for name in ["rotor.radius", "rotor.radiusRate", "profile.commandedRadius"]:
-            np.testing.assert_allclose(other[name], ref[name], rtol=0, atol=RADIUS_TOL_M,
+        for name, tol in TOLERANCES.items():
+            np.testing.assert_allclose(other[name], ref[name], rtol=0, atol=tol,
                                        err_msg=f"{master} vs fmpy: {name}")  # fmt: skip
 
 

@@ -15,7 +15,15 @@ import pytest
 from harness import runs
 from harness.analytic import Profile
 from harness.ssp import SspArchive
-from test_actuator_cosim import MASTERS, RADIUS_TOL_M, STEP_S, STOP_S, expected_radius, step_rows
+from test_actuator_cosim import (
+    MASTERS,
+    RADIUS_TOL_M,
+    STEP_S,
+    STOP_S,
+    TOLERANCES,
+    expected_radius,
+    step_rows,
+)
 
 FT_M = 0.3048
 # The two sets of the spec (exact in metres: the foot is 0.3048 m by definition).
@@ -79,6 +87,6 @@ def test_masters_agree_on_ssp(set_name: str, demo_ssp) -> None:
     ref = step_rows(runs.ssp_run("fmpy", demo_ssp, set_name, STEP_S, STOP_S))
     for master in MASTERS[1:]:
         other = step_rows(runs.ssp_run(master, demo_ssp, set_name, STEP_S, STOP_S))
-        for name in ["rotor.radius", "rotor.radiusRate", "profile.commandedRadius"]:
-            np.testing.assert_allclose(other[name], ref[name], rtol=0, atol=RADIUS_TOL_M,
+        for name, tol in TOLERANCES.items():
+            np.testing.assert_allclose(other[name], ref[name], rtol=0, atol=tol,
                                        err_msg=f"{master} vs fmpy: {name}")  # fmt: skip
