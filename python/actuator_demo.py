@@ -46,8 +46,14 @@ def main(argv: list[str] | None = None) -> int:
         with zipfile.ZipFile(fmu) as z:
             z.extract("modelDescription.xml", tmp)
         starts = {n: v.start for n, v in read_unpacked(Path(tmp)).variables.items()}
-        res = simulate_fmu(str(fmu), start_time=0.0, stop_time=a.stop, output_interval=a.step,
-                           start_values=params, output=OUTPUTS)  # fmt: skip
+        res = simulate_fmu(
+            str(fmu),
+            start_time=0.0,
+            stop_time=a.stop,
+            output_interval=a.step,
+            start_values=params,
+            output=OUTPUTS,
+        )
 
     profile = Profile.from_parameters({**starts, **params})
     t = res["time"]
@@ -59,21 +65,26 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{'t [s]':>8} {'R [m]':>10} {'R [ft]':>8} {'dR/dt [m/s]':>12} {'R_cmd [m]':>10}")
     every = max(1, round(10.0 / a.step))
     for i in range(0, len(t), every):
-        print(f"{t[i]:8.2f} {radius[i]:10.5f} {radius[i] * M_TO_FT:8.3f} {rate[i]:12.6f} "
-              f"{res['profile.commandedRadius'][i]:10.5f}")  # fmt: skip
+        print(
+            f"{t[i]:8.2f} {radius[i]:10.5f} {radius[i] * M_TO_FT:8.3f} {rate[i]:12.6f} "
+            f"{res['profile.commandedRadius'][i]:10.5f}"
+        )
     peak = float(np.max(np.abs(rate)))
     print(f"final radius     {radius[-1]:.6f} m = {radius[-1] * M_TO_FT:.4f} ft")
-    print(f"max |dR/dt|      {peak:.6f} m/s = {peak * M_TO_FT:.5f} ft/s "
-          f"(closed form {profile.peak_rate_m_per_s():.6f} m/s)")  # fmt: skip
+    print(
+        f"max |dR/dt|      {peak:.6f} m/s = {peak * M_TO_FT:.5f} ft/s "
+        f"(closed form {profile.peak_rate_m_per_s():.6f} m/s)"
+    )
     print(f"max |R - R_closed_form| {float(np.max(np.abs(radius - closed_form))):.3e} m")
 
     if a.csv:
         a.csv.parent.mkdir(parents=True, exist_ok=True)
         with a.csv.open("w", newline="") as f:
             w = csv.writer(f)
-            w.writerow(["time_s", "rotor_radius_m", "rotor_radius_rate_m_per_s",
-                        "commanded_radius_m"])  # fmt: skip
-            for row in zip(t, radius, rate, res["profile.commandedRadius"]):
+            w.writerow(
+                ["time_s", "rotor_radius_m", "rotor_radius_rate_m_per_s", "commanded_radius_m"]
+            )
+            for row in zip(t, radius, rate, res["profile.commandedRadius"], strict=True):
                 w.writerow([repr(float(x)) for x in row])
         print(f"wrote {a.csv}")
     return 0

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Everything CI checks, in order, stopping at the first failure with the stage that failed:
-# setup, formatting, lints, Rust tests, packing the FMUs, the Python suite that drives them.
+# setup, formatting and lints (Rust and Python), Rust tests, packing the FMUs, the Python suite that drives them.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -35,6 +35,8 @@ run_pytest() {
 
 stage "setup" bash scripts/setup.sh
 stage "cargo fmt --check" cargo fmt --all --check
+stage "python lint (ruff)" .venv/bin/ruff check python
+stage "python format (ruff)" .venv/bin/ruff format --check python
 stage "cargo clippy" cargo clippy --workspace --all-targets -- -D warnings
 stage "cargo test" cargo test --workspace
 stage "pack (release build of the FMUs)" cargo run --release --bin pack

@@ -28,8 +28,12 @@ def bench_fmpy(fmu_path: Path, root: Path, n: int) -> float:
 
     md = read_model_description(str(fmu_path))
     vrs = {v.name: v.valueReference for v in md.modelVariables}
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=str(root),
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bench")  # fmt: skip
+    slave = FMU2Slave(
+        guid=md.guid,
+        unzipDirectory=str(root),
+        modelIdentifier=md.coSimulation.modelIdentifier,
+        instanceName="bench",
+    )
     slave.instantiate()
     slave.setBoolean([vrs["command.useExternal"]], [True])
     slave.setupExperiment(startTime=0.0)
@@ -83,11 +87,15 @@ def main() -> None:
     a = p.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         root = unpack_fmu(a.fmu, Path(tmp)).root
-        for name, run in [("fmpy FMU2Slave", lambda: bench_fmpy(a.fmu, root, a.n)),
-                          ("raw ctypes", lambda: bench_ctypes(root, a.n))]:  # fmt: skip
+        for name, run in [
+            ("fmpy FMU2Slave", lambda: bench_fmpy(a.fmu, root, a.n)),
+            ("raw ctypes", lambda: bench_ctypes(root, a.n)),
+        ]:
             best = min(run() for _ in range(a.repeats))
-            print(f"{name:16s} {best:8.0f} ns per SetReal+DoStep+GetReal "
-                  f"(best of {a.repeats} x {a.n})")  # fmt: skip
+            print(
+                f"{name:16s} {best:8.0f} ns per SetReal+DoStep+GetReal "
+                f"(best of {a.repeats} x {a.n})"
+            )
 
 
 if __name__ == "__main__":

@@ -9,7 +9,9 @@ import pytest
 from harness.fmi2 import UnpackedFmu, unpack_fmu
 from harness.paths import DIST_DIR, dist_fmus
 
-PACK_HINT = "run `cargo run --release --bin pack` from the repository root (scripts/test-all.sh does)"
+PACK_HINT = (
+    "run `cargo run --release --bin pack` from the repository root (scripts/test-all.sh does)"
+)
 
 
 def require(path: Path) -> Path:

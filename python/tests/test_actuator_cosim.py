@@ -31,8 +31,11 @@ STOP_S = 180.0
 RADIUS_TOL_M = 1e-12
 RATE_LIMITED_TOL_M = 1e-9
 RATE_TOL_M_PER_S = 2 * RADIUS_TOL_M / STEP_S
-TOLERANCES = {"rotor.radius": RADIUS_TOL_M, "profile.commandedRadius": RADIUS_TOL_M,
-              "rotor.radiusRate": RATE_TOL_M_PER_S}  # fmt: skip
+TOLERANCES = {
+    "rotor.radius": RADIUS_TOL_M,
+    "profile.commandedRadius": RADIUS_TOL_M,
+    "rotor.radiusRate": RATE_TOL_M_PER_S,
+}
 
 # The spec's start values (fmi.md / task contract), in SI units: 26.8 ft, 22.8 ft, 31.5 ft.
 SPEC_STARTS = {
@@ -48,8 +51,11 @@ SPEC_STARTS = {
 
 CASES = {
     "defaults": {},  # 60 s smooth retraction 26.8 -> 22.8 ft from 30 s
-    "extend-linear-30s": {"profile.targetRadius": 9.6012, "profile.duration": 30.0,
-                          "profile.shape": 1},  # fmt: skip
+    "extend-linear-30s": {
+        "profile.targetRadius": 9.6012,
+        "profile.duration": 30.0,
+        "profile.shape": 1,
+    },
     "retract-smooth-early": {"profile.startTime": 10.0, "profile.duration": 45.0},
 }
 
@@ -117,8 +123,9 @@ def test_masters_agree(case: str, actuator_fmu) -> None:
     for master in MASTERS[1:]:
         other = step_rows(runs.fmu_run(master, actuator_fmu, CASES[case], STEP_S, STOP_S))
         for name, tol in TOLERANCES.items():
-            np.testing.assert_allclose(other[name], ref[name], rtol=0, atol=tol,
-                                       err_msg=f"{master} vs fmpy: {name}")  # fmt: skip
+            np.testing.assert_allclose(
+                other[name], ref[name], rtol=0, atol=tol, err_msg=f"{master} vs fmpy: {name}"
+            )
 
 
 @pytest.mark.parametrize("master", MASTERS)
@@ -132,8 +139,9 @@ def test_rate_limit_closed_form(master: str, actuator_fmu) -> None:
     t = rows["time"]
     want = np.array([rate_limited_linear_radius_m(profile, rate, ti) for ti in t])
     np.testing.assert_allclose(rows["rotor.radius"], want, rtol=0, atol=RATE_LIMITED_TOL_M)
-    np.testing.assert_allclose(rows["profile.commandedRadius"], expected_radius(profile, t),
-                               rtol=0, atol=RADIUS_TOL_M)  # fmt: skip
+    np.testing.assert_allclose(
+        rows["profile.commandedRadius"], expected_radius(profile, t), rtol=0, atol=RADIUS_TOL_M
+    )
     limiting = (t > profile.start_time_s + STEP_S) & (want > profile.target_radius_m + 1e-6)
     assert limiting.sum() > 1000, "the limit must act over a long stretch for this test to bite"
     np.testing.assert_allclose(rows["rotor.radiusRate"][limiting], -rate, rtol=0, atol=1e-9)

@@ -11,10 +11,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from harness import runs
-from harness.analytic import Profile
-from harness.ssp import SspArchive
 from test_actuator_cosim import (
     MASTERS,
     RADIUS_TOL_M,
@@ -24,6 +20,10 @@ from test_actuator_cosim import (
     expected_radius,
     step_rows,
 )
+
+from harness import runs
+from harness.analytic import Profile
+from harness.ssp import SspArchive
 
 FT_M = 0.3048
 # The two sets of the spec (exact in metres: the foot is 0.3048 m by definition).
@@ -71,8 +71,9 @@ def test_parameter_set_matches_spec(archive: SspArchive, set_name: str, actuator
 
 @pytest.mark.parametrize("set_name", sorted(SPEC_SETS))
 @pytest.mark.parametrize("master", MASTERS)
-def test_set_runs_to_analytic_profile(master: str, set_name: str, demo_ssp, archive,
-                                      actuator) -> None:  # fmt: skip
+def test_set_runs_to_analytic_profile(
+    master: str, set_name: str, demo_ssp, archive, actuator
+) -> None:
     profile = set_profile(archive, set_name, actuator)
     rows = step_rows(runs.ssp_run(master, demo_ssp, set_name, STEP_S, STOP_S))
     assert len(rows["time"]) == round(STOP_S / STEP_S)
@@ -88,5 +89,6 @@ def test_masters_agree_on_ssp(set_name: str, demo_ssp) -> None:
     for master in MASTERS[1:]:
         other = step_rows(runs.ssp_run(master, demo_ssp, set_name, STEP_S, STOP_S))
         for name, tol in TOLERANCES.items():
-            np.testing.assert_allclose(other[name], ref[name], rtol=0, atol=tol,
-                                       err_msg=f"{master} vs fmpy: {name}")  # fmt: skip
+            np.testing.assert_allclose(
+                other[name], ref[name], rtol=0, atol=tol, err_msg=f"{master} vs fmpy: {name}"
+            )

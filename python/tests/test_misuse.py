@@ -51,10 +51,13 @@ def test_wrong_guid_gives_null(actuator, tmp_path) -> None:
     assert any(re.search(r"guid", m, re.IGNORECASE) for m in error_messages(r)), r["log"]
 
 
-@pytest.mark.parametrize("case,cause", [
-    ("dostep_before_init", r"DoStep"),
-    ("exit_init_without_enter", r"ExitInitializationMode"),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "case,cause",
+    [
+        ("dostep_before_init", r"DoStep"),
+        ("exit_init_without_enter", r"ExitInitializationMode"),
+    ],
+)
 def test_call_in_wrong_state(case: str, cause: str, actuator, tmp_path) -> None:
     assert_refused(run_case(case, actuator, tmp_path), cause)
 

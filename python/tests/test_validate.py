@@ -26,8 +26,9 @@ def _require(fmu: Path | None) -> Path:
 
 @pytest.mark.parametrize("fmu", FMUS, ids=_id)
 def test_fmpy_validate_is_silent(fmu: Path | None) -> None:
-    proc = subprocess.run([BIN / "fmpy", "validate", _require(fmu)], capture_output=True,
-                          text=True, timeout=60)  # fmt: skip
+    proc = subprocess.run(
+        [BIN / "fmpy", "validate", _require(fmu)], capture_output=True, text=True, timeout=60
+    )
     # fmpy exits with the number of problems and prints exactly this line when there are none.
     assert proc.returncode == 0, f"fmpy validate failed:\n{proc.stdout}{proc.stderr}"
     assert proc.stdout.strip() == "No problems found." and proc.stderr.strip() == "", (
@@ -37,6 +38,12 @@ def test_fmpy_validate_is_silent(fmu: Path | None) -> None:
 
 @pytest.mark.parametrize("fmu", FMUS, ids=_id)
 def test_fmutool_check_passes(fmu: Path | None) -> None:
-    proc = subprocess.run([BIN / "fmutool", "-input", _require(fmu), "-check"],
-                          capture_output=True, text=True, timeout=120)  # fmt: skip
-    assert proc.returncode == 0, f"fmutool -check exit {proc.returncode}:\n{proc.stdout}{proc.stderr}"
+    proc = subprocess.run(
+        [BIN / "fmutool", "-input", _require(fmu), "-check"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert proc.returncode == 0, (
+        f"fmutool -check exit {proc.returncode}:\n{proc.stdout}{proc.stderr}"
+    )

@@ -22,8 +22,8 @@ class Profile:
     shape: int = SHAPE_SMOOTH
 
     @classmethod
-    def from_parameters(cls, params: dict) -> "Profile":
-        """Build from FMU parameter names (`profile.*`); missing names keep the FMU's start values."""
+    def from_parameters(cls, params: dict) -> Profile:
+        """From FMU parameter names (`profile.*`); missing names keep the spec's start values."""
         d = cls()
         return cls(
             initial_radius_m=float(params.get("profile.initialRadius", d.initial_radius_m)),

@@ -117,17 +117,41 @@ class Fmi2Library:
     """One loaded FMU binary with the prototypes of all 34 common + Co-Simulation functions."""
 
     FUNCTIONS = [
-        "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate",
-        "fmi2FreeInstance", "fmi2SetupExperiment", "fmi2EnterInitializationMode",
-        "fmi2ExitInitializationMode", "fmi2Terminate", "fmi2Reset", "fmi2GetReal",
-        "fmi2GetInteger", "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal", "fmi2SetInteger",
-        "fmi2SetBoolean", "fmi2SetString", "fmi2GetFMUstate", "fmi2SetFMUstate",
-        "fmi2FreeFMUstate", "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate",
-        "fmi2DeSerializeFMUstate", "fmi2GetDirectionalDerivative",
-        "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives", "fmi2DoStep",
-        "fmi2CancelStep", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
-        "fmi2GetBooleanStatus", "fmi2GetStringStatus",
-    ]  # fmt: skip
+        "fmi2GetTypesPlatform",
+        "fmi2GetVersion",
+        "fmi2SetDebugLogging",
+        "fmi2Instantiate",
+        "fmi2FreeInstance",
+        "fmi2SetupExperiment",
+        "fmi2EnterInitializationMode",
+        "fmi2ExitInitializationMode",
+        "fmi2Terminate",
+        "fmi2Reset",
+        "fmi2GetReal",
+        "fmi2GetInteger",
+        "fmi2GetBoolean",
+        "fmi2GetString",
+        "fmi2SetReal",
+        "fmi2SetInteger",
+        "fmi2SetBoolean",
+        "fmi2SetString",
+        "fmi2GetFMUstate",
+        "fmi2SetFMUstate",
+        "fmi2FreeFMUstate",
+        "fmi2SerializedFMUstateSize",
+        "fmi2SerializeFMUstate",
+        "fmi2DeSerializeFMUstate",
+        "fmi2GetDirectionalDerivative",
+        "fmi2SetRealInputDerivatives",
+        "fmi2GetRealOutputDerivatives",
+        "fmi2DoStep",
+        "fmi2CancelStep",
+        "fmi2GetStatus",
+        "fmi2GetRealStatus",
+        "fmi2GetIntegerStatus",
+        "fmi2GetBooleanStatus",
+        "fmi2GetStringStatus",
+    ]
 
     def __init__(self, so_path: Path):
         self.path = Path(so_path)
@@ -136,15 +160,46 @@ class Fmi2Library:
         vr_p = POINTER(fmi2ValueReference)
         _proto(lib, "fmi2GetTypesPlatform", c_char_p)
         _proto(lib, "fmi2GetVersion", c_char_p)
-        _proto(lib, "fmi2SetDebugLogging", fmi2Status, fmi2Component, fmi2Boolean, c_size_t,
-               POINTER(c_char_p))
-        _proto(lib, "fmi2Instantiate", fmi2Component, c_char_p, c_int, c_char_p, c_char_p,
-               POINTER(CallbackFunctions), fmi2Boolean, fmi2Boolean)
+        _proto(
+            lib,
+            "fmi2SetDebugLogging",
+            fmi2Status,
+            fmi2Component,
+            fmi2Boolean,
+            c_size_t,
+            POINTER(c_char_p),
+        )
+        _proto(
+            lib,
+            "fmi2Instantiate",
+            fmi2Component,
+            c_char_p,
+            c_int,
+            c_char_p,
+            c_char_p,
+            POINTER(CallbackFunctions),
+            fmi2Boolean,
+            fmi2Boolean,
+        )
         _proto(lib, "fmi2FreeInstance", None, fmi2Component)
-        _proto(lib, "fmi2SetupExperiment", fmi2Status, fmi2Component, fmi2Boolean, fmi2Real,
-               fmi2Real, fmi2Boolean, fmi2Real)
-        for name in ["fmi2EnterInitializationMode", "fmi2ExitInitializationMode",
-                     "fmi2Terminate", "fmi2Reset", "fmi2CancelStep"]:
+        _proto(
+            lib,
+            "fmi2SetupExperiment",
+            fmi2Status,
+            fmi2Component,
+            fmi2Boolean,
+            fmi2Real,
+            fmi2Real,
+            fmi2Boolean,
+            fmi2Real,
+        )
+        for name in [
+            "fmi2EnterInitializationMode",
+            "fmi2ExitInitializationMode",
+            "fmi2Terminate",
+            "fmi2Reset",
+            "fmi2CancelStep",
+        ]:
             _proto(lib, name, fmi2Status, fmi2Component)
         # Arrays are declared as void pointers so tests can pass NULL.
         for ty in ["Real", "Integer", "Boolean", "String"]:
@@ -153,16 +208,35 @@ class Fmi2Library:
         _proto(lib, "fmi2GetFMUstate", fmi2Status, fmi2Component, POINTER(fmi2FMUstate))
         _proto(lib, "fmi2SetFMUstate", fmi2Status, fmi2Component, fmi2FMUstate)
         _proto(lib, "fmi2FreeFMUstate", fmi2Status, fmi2Component, POINTER(fmi2FMUstate))
-        _proto(lib, "fmi2SerializedFMUstateSize", fmi2Status, fmi2Component, fmi2FMUstate,
-               POINTER(c_size_t))
-        _proto(lib, "fmi2SerializeFMUstate", fmi2Status, fmi2Component, fmi2FMUstate, c_void_p,
-               c_size_t)
-        _proto(lib, "fmi2DeSerializeFMUstate", fmi2Status, fmi2Component, c_void_p, c_size_t,
-               POINTER(fmi2FMUstate))
+        _proto(
+            lib,
+            "fmi2SerializedFMUstateSize",
+            fmi2Status,
+            fmi2Component,
+            fmi2FMUstate,
+            POINTER(c_size_t),
+        )
+        _proto(
+            lib,
+            "fmi2SerializeFMUstate",
+            fmi2Status,
+            fmi2Component,
+            fmi2FMUstate,
+            c_void_p,
+            c_size_t,
+        )
+        _proto(
+            lib,
+            "fmi2DeSerializeFMUstate",
+            fmi2Status,
+            fmi2Component,
+            c_void_p,
+            c_size_t,
+            POINTER(fmi2FMUstate),
+        )
         _proto(lib, "fmi2DoStep", fmi2Status, fmi2Component, fmi2Real, fmi2Real, fmi2Boolean)
         _proto(lib, "fmi2GetRealStatus", fmi2Status, fmi2Component, c_int, POINTER(fmi2Real))
-        _proto(lib, "fmi2GetBooleanStatus", fmi2Status, fmi2Component, c_int,
-               POINTER(fmi2Boolean))  # fmt: skip
+        _proto(lib, "fmi2GetBooleanStatus", fmi2Status, fmi2Component, c_int, POINTER(fmi2Boolean))
 
     def version(self) -> str:
         return self.lib.fmi2GetVersion().decode()
@@ -294,8 +368,10 @@ class Instance:
 
     def initialize(self, start_time_s: float = 0.0, before_exit=None) -> None:
         """SetupExperiment, EnterInitializationMode, (callback), ExitInitializationMode; all OK."""
-        for step, status in [("fmi2SetupExperiment", self.setup(start_time_s)),
-                             ("fmi2EnterInitializationMode", self.enter_init())]:
+        for step, status in [
+            ("fmi2SetupExperiment", self.setup(start_time_s)),
+            ("fmi2EnterInitializationMode", self.enter_init()),
+        ]:
             assert status == OK, f"{step} returned {STATUS_NAMES[status]}: {self.logger.messages()}"
         if before_exit is not None:
             before_exit(self)

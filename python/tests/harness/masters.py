@@ -55,8 +55,9 @@ def run_fmpy(fmu: Path, params: dict, outputs: list[str], step_s: float, stop_s:
     return rows
 
 
-def run_fmpy_ssp(ssp: Path, set_name: str, outputs: list[str], step_s: float,
-                 stop_s: float) -> dict:  # fmt: skip
+def run_fmpy_ssp(
+    ssp: Path, set_name: str, outputs: list[str], step_s: float, stop_s: float
+) -> dict:
     """fmpy's own SSP runner ignores SSD parameter bindings (fmi.md), so the SSP is taken apart
     here: the component's FMU from `resources/` with the named set's values as start values."""
     archive = ssp_mod.SspArchive(ssp)
@@ -79,13 +80,12 @@ def _libcosim_loop(execution, index: int, vrs: list[int], outputs: list[str], n:
     for _ in range(n):
         assert execution.step(1), "libcosim step failed"
         rows["time"].append(execution.status().current_time / NS_PER_S)
-        for name, value in zip(outputs, observer.last_real_values(index, vrs)):
+        for name, value in zip(outputs, observer.last_real_values(index, vrs), strict=True):
             rows[name].append(float(value))
     return rows
 
 
-def run_libcosim(fmu: Path, params: dict, outputs: list[str], step_s: float,
-                 stop_s: float) -> dict:  # fmt: skip
+def run_libcosim(fmu: Path, params: dict, outputs: list[str], step_s: float, stop_s: float) -> dict:
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimSlave import CosimLocalSlave
 
@@ -107,8 +107,9 @@ def run_libcosim(fmu: Path, params: dict, outputs: list[str], step_s: float,
     return _libcosim_loop(execution, index, vrs, outputs, _steps(stop_s, step_s))
 
 
-def run_libcosim_ssp(ssp: Path, set_name: str, outputs: list[str], step_s: float,
-                     stop_s: float) -> dict:  # fmt: skip
+def run_libcosim_ssp(
+    ssp: Path, set_name: str, outputs: list[str], step_s: float, stop_s: float
+) -> dict:
     from libcosimpy.CosimExecution import CosimExecution
 
     archive = ssp_mod.SspArchive(ssp)
@@ -136,8 +137,7 @@ def _ecos_loop(sim, instance: str, outputs: list[str], n: int) -> dict:
     return rows
 
 
-def run_ecospy(fmu: Path, params: dict, outputs: list[str], step_s: float,
-               stop_s: float) -> dict:  # fmt: skip
+def run_ecospy(fmu: Path, params: dict, outputs: list[str], step_s: float, stop_s: float) -> dict:
     from ecospy import EcosSimulation, EcosSimulationStructure
 
     variables = _variables(fmu)
@@ -160,8 +160,9 @@ def run_ecospy(fmu: Path, params: dict, outputs: list[str], step_s: float,
     return rows
 
 
-def run_ecospy_ssp(ssp: Path, set_name: str, outputs: list[str], step_s: float,
-                   stop_s: float) -> dict:  # fmt: skip
+def run_ecospy_ssp(
+    ssp: Path, set_name: str, outputs: list[str], step_s: float, stop_s: float
+) -> dict:
     from ecospy import EcosSimulation
 
     (component,) = ssp_mod.SspArchive(ssp).components()

@@ -30,8 +30,9 @@ class Case:
         return self.fmu.var(name).vr
 
     def new(self, name: str = "misuse", guid: str | None = None) -> Instance:
-        return Instance(self.lib, guid or self.fmu.guid, self.fmu.resource_uri, name=name,
-                        logger=self.logger)  # fmt: skip
+        return Instance(
+            self.lib, guid or self.fmu.guid, self.fmu.resource_uri, name=name, logger=self.logger
+        )
 
     def initialised(self) -> Instance:
         inst = self.new()
@@ -48,19 +49,24 @@ class Case:
 
     def fresh_instance_works(self) -> bool:
         """A new instance in the same process instantiates, initialises and steps."""
-        inst = Instance(self.lib, self.fmu.guid, self.fmu.resource_uri, name="after",
-                        logger=Logger())  # fmt: skip
+        inst = Instance(
+            self.lib, self.fmu.guid, self.fmu.resource_uri, name="after", logger=Logger()
+        )
         if not inst:
             return False
-        ok = (inst.setup(0.0) == OK and inst.enter_init() == OK and inst.exit_init() == OK
-              and inst.do_step(0.0, H_S) == OK)  # fmt: skip
+        ok = (
+            inst.setup(0.0) == OK
+            and inst.enter_init() == OK
+            and inst.exit_init() == OK
+            and inst.do_step(0.0, H_S) == OK
+        )
         inst.free()
         return ok
 
     def radius(self, inst: Instance) -> dict:
         names = ["rotor.radius", "command.radius"]
         status, values = inst.get_real([self.vr(n) for n in names])
-        return {"status": status, **dict(zip(names, values))}
+        return {"status": status, **dict(zip(names, values, strict=True))}
 
 
 def case_wrong_guid(c: Case) -> None:
@@ -186,7 +192,7 @@ def case_null_arrays(c: Case) -> None:
     inst.free()
 
 
-CASES = {name[len("case_"):]: f for name, f in globals().items() if name.startswith("case_")}
+CASES = {name[len("case_") :]: f for name, f in globals().items() if name.startswith("case_")}
 
 
 def main(argv: list[str] | None = None) -> int:

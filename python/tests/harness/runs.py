@@ -1,4 +1,4 @@
-"""Master runs in child processes, memoised for the session (several tests compare the same runs)."""
+"""Master runs in child processes, memoised for the session (tests compare the same runs)."""
 
 from __future__ import annotations
 
@@ -17,21 +17,49 @@ def _to_arrays(rows: dict) -> dict[str, np.ndarray]:
     return {k: np.asarray(v, dtype=float) for k, v in rows.items()}
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _fmu_run(master: str, fmu: str, params_json: str, step_s: float, stop_s: float) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
-        rows = run_json("harness.masters", [
-            master, "--fmu", fmu, "--params", params_json, "--outputs", ",".join(OUTPUTS),
-            "--step", repr(step_s), "--stop", repr(stop_s)], Path(tmp) / "out.json")  # fmt: skip
+        rows = run_json(
+            "harness.masters",
+            [
+                master,
+                "--fmu",
+                fmu,
+                "--params",
+                params_json,
+                "--outputs",
+                ",".join(OUTPUTS),
+                "--step",
+                repr(step_s),
+                "--stop",
+                repr(stop_s),
+            ],
+            Path(tmp) / "out.json",
+        )
     return _to_arrays(rows)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _ssp_run(master: str, ssp: str, set_name: str, step_s: float, stop_s: float) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
-        rows = run_json("harness.masters", [
-            master, "--ssp", ssp, "--set", set_name, "--outputs", ",".join(OUTPUTS),
-            "--step", repr(step_s), "--stop", repr(stop_s)], Path(tmp) / "out.json")  # fmt: skip
+        rows = run_json(
+            "harness.masters",
+            [
+                master,
+                "--ssp",
+                ssp,
+                "--set",
+                set_name,
+                "--outputs",
+                ",".join(OUTPUTS),
+                "--step",
+                repr(step_s),
+                "--stop",
+                repr(stop_s),
+            ],
+            Path(tmp) / "out.json",
+        )
     return _to_arrays(rows)
 
 

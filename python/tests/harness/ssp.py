@@ -148,8 +148,9 @@ def with_set_first(ssp: Path, set_name: str, out: Path) -> Path:
                 if b.get("source"):
                     src = archive._files[str(PurePosixPath(b.get("source")))]
                     return [n for n, _ in _parameter_sets_of(ElementTree.fromstring(src))]
-                return [n for pv in _children(b, "ParameterValues")
-                        for n, _ in _parameter_sets_of(pv)]  # fmt: skip
+                return [
+                    n for pv in _children(b, "ParameterValues") for n, _ in _parameter_sets_of(pv)
+                ]
 
             chosen = [b for b in bindings if set_name in names_of(b)]
             if chosen:

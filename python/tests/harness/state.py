@@ -1,12 +1,12 @@
 """FMU state across processes.
 
-  save    <dir> --state-file F --out R : run to the split step, serialize the state to F, then
-                                         continue (the uninterrupted trajectory) and also replay
-                                         the rest after fmi2SetFMUstate in the same process
-  restore <dir> --state-file F --out R : fresh process and instance: deserialize F, set it,
-                                         continue from the split step
-  refuse  <dir> --state-file F --mode M --out R : deserialize damaged bytes (M: flip-middle,
-                                         flip-last, truncate-1, truncate-half, empty)
+save    <dir> --state-file F --out R : run to the split step, serialize the state to F, then
+                                       continue (the uninterrupted trajectory) and also replay
+                                       the rest after fmi2SetFMUstate in the same process
+restore <dir> --state-file F --out R : fresh process and instance: deserialize F, set it,
+                                       continue from the split step
+refuse  <dir> --state-file F --mode M --out R : deserialize damaged bytes (M: flip-middle,
+                                       flip-last, truncate-1, truncate-half, empty)
 """
 
 from __future__ import annotations
@@ -44,8 +44,12 @@ def save(fmu, lib, state_file: Path) -> dict:
     replayed = drive.steps(fmu, inst, SPLIT_STEP, N_STEPS, H_S)
     assert inst.free_state(state) == OK
     inst.free()
-    return {"before": before, "uninterrupted": uninterrupted, "replayed": replayed,
-            "size": len(data)}  # fmt: skip
+    return {
+        "before": before,
+        "uninterrupted": uninterrupted,
+        "replayed": replayed,
+        "size": len(data),
+    }
 
 
 def restore(fmu, lib, state_file: Path) -> dict:
@@ -62,7 +66,7 @@ def restore(fmu, lib, state_file: Path) -> dict:
 def damage(data: bytes, mode: str) -> bytes:
     if mode == "flip-middle":
         i = len(data) // 2
-        return data[:i] + bytes([data[i] ^ 0x5A]) + data[i + 1:]
+        return data[:i] + bytes([data[i] ^ 0x5A]) + data[i + 1 :]
     if mode == "flip-last":
         return data[:-1] + bytes([data[-1] ^ 0x01])
     if mode == "truncate-1":

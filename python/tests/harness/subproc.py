@@ -16,9 +16,13 @@ class ChildFailed(AssertionError):
     pass
 
 
-def run_module(module: str, args: list[str], timeout_s: float = 120.0) -> subprocess.CompletedProcess:
+def run_module(
+    module: str, args: list[str], timeout_s: float = 120.0
+) -> subprocess.CompletedProcess:
     env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(TESTS_DIR), env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
+    env["PYTHONPATH"] = os.pathsep.join([str(TESTS_DIR), env.get("PYTHONPATH", "")]).rstrip(
+        os.pathsep
+    )
     return subprocess.run(
         [PYTHON, "-m", module, *args],
         capture_output=True,
@@ -37,7 +41,9 @@ def describe(proc: subprocess.CompletedProcess) -> str:
     return f"{' '.join(proc.args[2:4])}: {how}\n--- stderr (tail) ---\n{tail}"
 
 
-def run_checked(module: str, args: list[str], timeout_s: float = 120.0) -> subprocess.CompletedProcess:
+def run_checked(
+    module: str, args: list[str], timeout_s: float = 120.0
+) -> subprocess.CompletedProcess:
     proc = run_module(module, args, timeout_s)
     if proc.returncode != 0:
         raise ChildFailed(describe(proc))
