@@ -1,5 +1,13 @@
 //! Logging through the master's callback, per category, honouring `loggingOn` and
-//! `fmi2SetDebugLogging`. (Skeleton: the layer fills in the callback plumbing.)
+//! `fmi2SetDebugLogging`.
+//!
+//! Policy (as the Modelica Reference FMUs do): `logStatusError` and `logStatusWarning` are on from
+//! `fmi2Instantiate` whatever `loggingOn` says, so a refused call is always explained;
+//! `logEvents` and `logAll` follow `loggingOn`. `fmi2SetDebugLogging(c, on, 0, NULL)` sets every
+//! category to `on`; with a list it sets only the listed ones.
+
+use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use std::ffi::{c_void, CStr, CString};
 
 /// The log categories every FMU of the project declares (names as in `logCategories`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -14,12 +22,140 @@ pub enum LogCategory {
     All,
 }
 
+impl LogCategory {
+    /// Every category, in the order of `logCategories`.
+    pub const ALL: [LogCategory; 4] = [
+        LogCategory::Error,
+        LogCategory::Warning,
+        LogCategory::Events,
+        LogCategory::All,
+    ];
+
+    /// The category name as declared in `modelDescription.xml`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            LogCategory::Error => "logStatusError",
+            LogCategory::Warning => "logStatusWarning",
+            LogCategory::Events => "logEvents",
+            LogCategory::All => "logAll",
+        }
+    }
+
+    /// The category with this declared name.
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<LogCategory> {
+        Self::ALL.into_iter().find(|c| c.name() == name)
+    }
+
+    /// The status passed to the logger with a message of this category.
+    #[must_use]
+    pub fn status(self) -> fmi2Status {
+        match self {
+            LogCategory::Error => fmi2Status::Error,
+            LogCategory::Warning => fmi2Status::Warning,
+            LogCategory::Events | LogCategory::All => fmi2Status::Ok,
+        }
+    }
+
+    fn index(self) -> usize {
+        self as usize
+    }
+
+    fn c_name(self) -> &'static CStr {
+        match self {
+            LogCategory::Error => c"logStatusError",
+            LogCategory::Warning => c"logStatusWarning",
+            LogCategory::Events => c"logEvents",
+            LogCategory::All => c"logAll",
+        }
+    }
+}
+
+/// `componentEnvironment`: a pointer owned by the master, only ever handed back to its logger.
+#[derive(Debug, Clone, Copy)]
+struct Environment(fmi2ComponentEnvironment);
+
+// SAFETY: the layer never dereferences the pointer; it only passes it back to the master's logger,
+// and FMI lets a master drive an instance from any thread (one at a time).
+unsafe impl Send for Environment {}
+
+impl Default for Environment {
+    fn default() -> Self {
+        Environment(std::ptr::null_mut::<c_void>())
+    }
+}
+
 /// Hands messages to the master's logger with the instance name and componentEnvironment.
+///
+/// `Logger::default()` logs nothing (for unit tests of models outside an FMU).
 #[derive(Debug, Default)]
-pub struct Logger {}
+pub struct Logger {
+    callback: Option<fmi2CallbackLogger>,
+    environment: Environment,
+    instance_name: CString,
+    enabled: [bool; 4],
+}
 
 impl Logger {
-    pub fn log(&self, _category: LogCategory, _message: &str) {}
+    /// A logger for an instance, with categories enabled per `loggingOn` (see the module docs).
+    #[must_use]
+    pub fn new(
+        callback: Option<fmi2CallbackLogger>,
+        environment: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Logger {
+            callback,
+            environment: Environment(environment),
+            instance_name: to_c_string(instance_name),
+            enabled: [true, true, logging_on, logging_on],
+        }
+    }
+
+    /// Whether messages of `category` currently reach the master.
+    #[must_use]
+    pub fn is_enabled(&self, category: LogCategory) -> bool {
+        self.callback.is_some() && self.enabled[category.index()]
+    }
+
+    /// Turn one category on or off.
+    pub fn set_enabled(&mut self, category: LogCategory, on: bool) {
+        self.enabled[category.index()] = on;
+    }
+
+    /// Turn every category on or off.
+    pub fn set_all(&mut self, on: bool) {
+        self.enabled = [on; 4];
+    }
+
+    /// The instance name given to `fmi2Instantiate`.
+    #[must_use]
+    pub fn instance_name(&self) -> &CStr {
+        &self.instance_name
+    }
+
+    pub fn log(&self, category: LogCategory, message: &str) {
+        if !self.is_enabled(category) {
+            return;
+        }
+        if let Some(callback) = self.callback {
+            let text = to_c_string(message);
+            // SAFETY: the master gave this callback for this environment; the message is passed
+            // through "%s" so that any '%' in it is not read as a format directive.
+            unsafe {
+                callback(
+                    self.environment.0,
+                    self.instance_name.as_ptr(),
+                    category.status(),
+                    category.c_name().as_ptr(),
+                    c"%s".as_ptr(),
+                    text.as_ptr(),
+                );
+            }
+        }
+    }
     pub fn error(&self, message: &str) {
         self.log(LogCategory::Error, message);
     }
@@ -31,5 +167,44 @@ impl Logger {
     }
     pub fn debug(&self, message: &str) {
         self.log(LogCategory::All, message);
+    }
+}
+
+/// A C string of `text`, with any interior NUL replaced so that nothing is silently truncated.
+pub(crate) fn to_c_string(text: &str) -> CString {
+    CString::new(text)
+        .unwrap_or_else(|_| CString::new(text.replace('\0', "\u{fffd}")).unwrap_or_default())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn assert_send<T: Send>() {}
+
+    #[test]
+    fn logger_is_send() {
+        assert_send::<Logger>();
+    }
+
+    #[test]
+    fn category_names_round_trip() {
+        for c in LogCategory::ALL {
+            assert_eq!(LogCategory::from_name(c.name()), Some(c));
+            assert_eq!(c.c_name().to_str().ok(), Some(c.name()));
+        }
+        assert_eq!(LogCategory::from_name("logNothing"), None);
+    }
+
+    #[test]
+    fn default_logger_logs_nothing_and_does_not_crash() {
+        let log = Logger::default();
+        assert!(!log.is_enabled(LogCategory::Error));
+        log.error("no callback: dropped");
+    }
+
+    #[test]
+    fn interior_nul_is_replaced_not_truncated() {
+        assert_eq!(to_c_string("a\0b").to_str().ok(), Some("a\u{fffd}b"));
     }
 }

@@ -89,22 +89,34 @@ pub trait Model: Send + Sized + 'static {
     fn set_real(&mut self, vr: u32, value: f64, log: &Logger) -> Result<(), ModelError>;
 
     fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
-        Err(ModelError::Error(format!("no Integer variable with value reference {vr}")))
+        Err(ModelError::Error(format!(
+            "no Integer variable with value reference {vr}"
+        )))
     }
     fn set_integer(&mut self, vr: u32, _value: i32, _log: &Logger) -> Result<(), ModelError> {
-        Err(ModelError::Error(format!("no Integer variable with value reference {vr}")))
+        Err(ModelError::Error(format!(
+            "no Integer variable with value reference {vr}"
+        )))
     }
     fn get_boolean(&self, vr: u32) -> Result<bool, ModelError> {
-        Err(ModelError::Error(format!("no Boolean variable with value reference {vr}")))
+        Err(ModelError::Error(format!(
+            "no Boolean variable with value reference {vr}"
+        )))
     }
     fn set_boolean(&mut self, vr: u32, _value: bool, _log: &Logger) -> Result<(), ModelError> {
-        Err(ModelError::Error(format!("no Boolean variable with value reference {vr}")))
+        Err(ModelError::Error(format!(
+            "no Boolean variable with value reference {vr}"
+        )))
     }
     fn get_string(&self, vr: u32) -> Result<String, ModelError> {
-        Err(ModelError::Error(format!("no String variable with value reference {vr}")))
+        Err(ModelError::Error(format!(
+            "no String variable with value reference {vr}"
+        )))
     }
     fn set_string(&mut self, vr: u32, _value: &str, _log: &Logger) -> Result<(), ModelError> {
-        Err(ModelError::Error(format!("no String variable with value reference {vr}")))
+        Err(ModelError::Error(format!(
+            "no String variable with value reference {vr}"
+        )))
     }
 
     /// fmi2SetupExperiment: start time and optional stop time. Default: accept.

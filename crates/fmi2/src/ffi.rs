@@ -1,0 +1,736 @@
+//! The 34 FMI 2.0 functions as generic Rust functions; `export_fmu!` forwards each C symbol to
+//! one of these. Here the C arguments are checked (NULL pointers, lengths) and turned into slices;
+//! every entry runs inside `catch_unwind`, so a panic never crosses the C boundary.
+//!
+//! # Safety
+//! Every function is `unsafe`: the master must pass pointers as the FMI 2.0 standard describes
+//! (`c` returned by [`instantiate`] for the same `M` and not yet freed; arrays of at least the
+//! given length, or NULL when the length is 0; NUL-terminated strings). The layer checks what it
+//! can (NULL pointers, NULL arrays with a non-zero length, FMU-state handles) and refuses the rest
+//! of the contract's breaches it can see with fmi2Error.
+#![allow(clippy::missing_safety_doc)]
+#![allow(non_snake_case)]
+
+use crate::instance::{panic_text, Instance};
+use crate::logging::Logger;
+use crate::model::{InstanceContext, Model};
+use crate::resource;
+use crate::snapshot;
+use crate::state::{Function, State};
+use crate::types::*;
+use crate::variables::VarType;
+use std::ffi::{c_char, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+
+/// Tag at the start of every FMU-state handle, to refuse pointers that are not one.
+const FMU_STATE_TAG: u64 = u64::from_le_bytes(*b"FMI2STAT");
+
+/// What an `fmi2FMUstate` points to: an owned byte image (see [`crate::snapshot`]).
+#[repr(C)]
+struct FmuState {
+    tag: u64,
+    image: Vec<u8>,
+}
+
+fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: the master passes NUL-terminated strings (FMI 2.0 section 2.1.2).
+        unsafe { CStr::from_ptr(p) }.to_str().ok()
+    }
+}
+
+/// A slice of `n` elements at `p`; never built from NULL. `None` for NULL with `n > 0`.
+unsafe fn slice_in<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: the master passes arrays of at least `n` elements.
+        Some(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+unsafe fn slice_out<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: as for `slice_in`; the master does not alias output arrays with inputs.
+        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+/// Run `body` on the instance after the permission check, inside `catch_unwind`.
+unsafe fn with_instance<M: Model>(
+    c: fmi2Component,
+    f: Function,
+    body: impl FnOnce(&mut Instance<M>) -> fmi2Status,
+) -> fmi2Status {
+    if c.is_null() {
+        // No instance, so no logger to explain through.
+        return fmi2Status::Error;
+    }
+    let inst = c.cast::<Instance<M>>();
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `c` came from `instantiate::<M>` and the master calls one function at a time.
+        let inst = unsafe { &mut *inst };
+        if !f.allows(inst.state) {
+            return inst.refuse(
+                f,
+                &format!(
+                    "not allowed in state {} (illegal call sequence)",
+                    inst.state.name()
+                ),
+            );
+        }
+        body(inst)
+    }));
+    result.unwrap_or_else(|payload| {
+        let text = panic_text(payload.as_ref());
+        // SAFETY: as above; the panicking borrow has ended.
+        let inst = unsafe { &mut *inst };
+        inst.state = State::Error;
+        inst.logger.error(&format!(
+            "{}: internal error (panic: {text}); the instance is now in the Error state",
+            f.name()
+        ));
+        fmi2Status::Error
+    })
+}
+
+// ------------------------------------------------------------------ no instance needed
+
+pub unsafe fn get_types_platform<M: Model>() -> *const c_char {
+    TYPES_PLATFORM.as_ptr()
+}
+
+pub unsafe fn get_version<M: Model>() -> *const c_char {
+    VERSION.as_ptr()
+}
+
+// ------------------------------------------------------------------ life cycle
+
+pub unsafe fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    fmu_resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        if functions.is_null() {
+            return ptr::null_mut();
+        }
+        // SAFETY: non-NULL, and the master passes a valid struct (copied here, not kept).
+        let callbacks = unsafe { *functions };
+        let name = c_str(instance_name).unwrap_or("");
+        let early = Logger::new(
+            callbacks.logger,
+            callbacks.component_environment,
+            if name.is_empty() { "?" } else { name },
+            logging_on != 0,
+        );
+        let refuse = |why: &str| {
+            early.error(&format!("fmi2Instantiate: {why}; no instance created"));
+            ptr::null_mut()
+        };
+        if callbacks.logger.is_none() {
+            // FMI 2.0 requires a logger; without one nothing can be explained.
+            return ptr::null_mut();
+        }
+        if instance_name.is_null() || name.is_empty() {
+            return refuse("the instance name is NULL, empty or not UTF-8");
+        }
+        if fmu_type != FMI2_CO_SIMULATION {
+            return refuse(&format!(
+                "fmuType {fmu_type} requested; this FMU supports Co-Simulation (1) only"
+            ));
+        }
+        match c_str(fmu_guid) {
+            Some(g) if g == M::GUID => {}
+            Some(g) => {
+                return refuse(&format!(
+                    "wrong GUID '{g}'; this FMU's GUID is '{}'",
+                    M::GUID
+                ))
+            }
+            None => return refuse("the GUID is NULL or not UTF-8"),
+        }
+        let location = if fmu_resource_location.is_null() {
+            None
+        } else {
+            // SAFETY: non-NULL NUL-terminated string.
+            Some(
+                unsafe { CStr::from_ptr(fmu_resource_location) }
+                    .to_string_lossy()
+                    .into_owned(),
+            )
+        };
+        let resource_dir = resource::resource_dir(location.as_deref());
+        if resource_dir.is_none() {
+            early.debug(&format!(
+                "fmi2Instantiate: no usable resources folder at {:?}",
+                location.as_deref()
+            ));
+        }
+        let ctx = InstanceContext {
+            instance_name: name.to_owned(),
+            resource_dir,
+        };
+        let logger = early;
+        let model = match catch_unwind(AssertUnwindSafe(|| M::instantiate(&ctx, &logger))) {
+            Ok(Ok(m)) => m,
+            Ok(Err(e)) => {
+                logger.error(&format!(
+                    "fmi2Instantiate: the model could not be built: {}",
+                    e.message()
+                ));
+                return ptr::null_mut();
+            }
+            Err(p) => {
+                logger.error(&format!(
+                    "fmi2Instantiate: the model could not be built (panic: {})",
+                    panic_text(p.as_ref())
+                ));
+                return ptr::null_mut();
+            }
+        };
+        logger.debug(&format!(
+            "fmi2Instantiate: instance '{name}' of {}",
+            M::MODEL_IDENTIFIER
+        ));
+        let inst = Instance::new(model, ctx, M::GUID.to_owned(), location, callbacks, logger);
+        Box::into_raw(Box::new(inst)).cast()
+    }));
+    result.unwrap_or(ptr::null_mut())
+}
+
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    // Dropping a model is its own code: a panic there must not unwind into the master.
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `c` came from `instantiate::<M>`; the master frees it once.
+        drop(unsafe { Box::from_raw(c.cast::<Instance<M>>()) });
+    }));
+}
+
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n_categories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    with_instance::<M>(c, Function::SetDebugLogging, |inst| {
+        let f = Function::SetDebugLogging;
+        if n_categories == 0 {
+            return inst.set_debug_logging(logging_on != 0, None);
+        }
+        let Some(ptrs) = (unsafe { slice_in(categories, n_categories) }) else {
+            return inst.refuse(
+                f,
+                &format!("categories is NULL with nCategories = {n_categories}"),
+            );
+        };
+        let mut names = Vec::with_capacity(ptrs.len());
+        for (i, &p) in ptrs.iter().enumerate() {
+            match c_str(p) {
+                Some(n) => names.push(n),
+                None => return inst.refuse(f, &format!("categories[{i}] is NULL or not UTF-8")),
+            }
+        }
+        inst.set_debug_logging(logging_on != 0, Some(&names))
+    })
+}
+
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    with_instance::<M>(c, Function::SetupExperiment, |inst| {
+        inst.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))
+    })
+}
+
+pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(
+        c,
+        Function::EnterInitializationMode,
+        Instance::enter_initialization_mode,
+    )
+}
+
+pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(
+        c,
+        Function::ExitInitializationMode,
+        Instance::exit_initialization_mode,
+    )
+}
+
+pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, Function::Terminate, Instance::terminate)
+}
+
+pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, Function::Reset, Instance::reset)
+}
+
+// ------------------------------------------------------------------ variable access
+
+macro_rules! arrays_or_refuse {
+    ($inst:ident, $f:expr, $vr:ident, $nvr:ident, $value:ident, $slice:ident) => {{
+        let vrs = unsafe { slice_in($vr, $nvr) };
+        let values = unsafe { $slice($value, $nvr) };
+        match (vrs, values) {
+            (Some(v), Some(x)) => (v, x),
+            (None, _) => return $inst.refuse($f, &format!("vr[] is NULL with nvr = {}", $nvr)),
+            (_, None) => return $inst.refuse($f, &format!("value[] is NULL with nvr = {}", $nvr)),
+        }
+    }};
+}
+
+pub unsafe fn get_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    let f = Function::GetReal;
+    with_instance::<M>(c, f, |inst| {
+        let (vrs, out) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_out);
+        inst.get_values(f, VarType::Real, vrs, out, |m, r| m.get_real(r))
+    })
+}
+
+pub unsafe fn get_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    let f = Function::GetInteger;
+    with_instance::<M>(c, f, |inst| {
+        let (vrs, out) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_out);
+        inst.get_values(f, VarType::Integer, vrs, out, |m, r| m.get_integer(r))
+    })
+}
+
+pub unsafe fn get_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    let f = Function::GetBoolean;
+    with_instance::<M>(c, f, |inst| {
+        let (vrs, out) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_out);
+        inst.get_values(f, VarType::Boolean, vrs, out, |m, r| {
+            m.get_boolean(r)
+                .map(|b| if b { FMI2_TRUE } else { FMI2_FALSE })
+        })
+    })
+}
+
+pub unsafe fn get_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    let f = Function::GetString;
+    with_instance::<M>(c, f, |inst| {
+        let (vrs, out) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_out);
+        inst.get_strings(vrs, out)
+    })
+}
+
+pub unsafe fn set_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    let f = Function::SetReal;
+    with_instance::<M>(c, f, |inst| {
+        let (vrs, values) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_in);
+        inst.set_values(f, VarType::Real, vrs, values, |m, r, v, log| {
+            m.set_real(r, v, log)
+        })
+    })
+}
+
+pub unsafe fn set_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    let f = Function::SetInteger;
+    with_instance::<M>(c, f, |inst| {
+        let (vrs, values) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_in);
+        inst.set_values(f, VarType::Integer, vrs, values, |m, r, v, log| {
+            m.set_integer(r, v, log)
+        })
+    })
+}
+
+pub unsafe fn set_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    let f = Function::SetBoolean;
+    with_instance::<M>(c, f, |inst| {
+        let (vrs, values) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_in);
+        // Any non-zero value is true (C truthiness), not only fmi2True.
+        inst.set_values(f, VarType::Boolean, vrs, values, |m, r, v, log| {
+            m.set_boolean(r, v != 0, log)
+        })
+    })
+}
+
+pub unsafe fn set_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    let f = Function::SetString;
+    with_instance::<M>(c, f, |inst| {
+        let (vrs, values) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_in);
+        if let Some(i) = values.iter().position(|&p| c_str(p).is_none()) {
+            return inst.refuse(f, &format!("value[{i}] is NULL or not UTF-8"));
+        }
+        inst.set_values(f, VarType::String, vrs, values, |m, r, v, log| {
+            m.set_string(r, c_str(v).unwrap_or_default(), log)
+        })
+    })
+}
+
+// ------------------------------------------------------------------ FMU state
+
+/// The handle behind `s`, if it is one of ours.
+unsafe fn state_ref<'a>(s: fmi2FMUstate) -> Option<&'a mut FmuState> {
+    if s.is_null() {
+        return None;
+    }
+    // SAFETY: the master passes a handle from fmi2GetFMUstate / fmi2DeSerializeFMUstate; the tag
+    // catches the most likely misuse (a handle of another FMU) before its contents are used.
+    let st = unsafe { &mut *s.cast::<FmuState>() };
+    (st.tag == FMU_STATE_TAG).then_some(st)
+}
+
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    let f = Function::GetFmuState;
+    with_instance::<M>(c, f, |inst| {
+        if state.is_null() {
+            return inst.refuse(f, "FMUstate is NULL");
+        }
+        // SAFETY: non-NULL pointer to the master's handle variable.
+        let slot = unsafe { &mut *state };
+        if slot.is_null() {
+            let mut image = Vec::new();
+            inst.save_image(&mut image);
+            *slot = Box::into_raw(Box::new(FmuState {
+                tag: FMU_STATE_TAG,
+                image,
+            }))
+            .cast();
+        } else {
+            // The standard lets the master hand back a previous state to be overwritten.
+            let Some(st) = (unsafe { state_ref(*slot) }) else {
+                return inst.refuse(f, "*FMUstate is not an FMU state of this FMU");
+            };
+            inst.save_image(&mut st.image);
+        }
+        fmi2Status::Ok
+    })
+}
+
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    let f = Function::SetFmuState;
+    with_instance::<M>(c, f, |inst| {
+        if state.is_null() {
+            return inst.refuse(f, "FMUstate is NULL");
+        }
+        match unsafe { state_ref(state) } {
+            Some(st) => inst.restore_image(&st.image),
+            None => inst.refuse(f, "FMUstate is not an FMU state of this FMU"),
+        }
+    })
+}
+
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    let f = Function::FreeFmuState;
+    with_instance::<M>(c, f, |inst| {
+        if state.is_null() {
+            return fmi2Status::Ok;
+        }
+        // SAFETY: non-NULL pointer to the master's handle variable.
+        let slot = unsafe { &mut *state };
+        if slot.is_null() {
+            return fmi2Status::Ok;
+        }
+        if unsafe { state_ref(*slot) }.is_none() {
+            return inst.refuse(f, "*FMUstate is not an FMU state of this FMU");
+        }
+        // SAFETY: a handle made by `Box::into_raw` in this module, freed once (then NULLed).
+        drop(unsafe { Box::from_raw(slot.cast::<FmuState>()) });
+        *slot = ptr::null_mut();
+        fmi2Status::Ok
+    })
+}
+
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    let f = Function::SerializedFmuStateSize;
+    with_instance::<M>(c, f, |inst| {
+        if size.is_null() {
+            return inst.refuse(f, "size is NULL");
+        }
+        match unsafe { state_ref(state) } {
+            Some(st) => {
+                // SAFETY: non-NULL pointer to the master's variable.
+                unsafe { *size = st.image.len() };
+                fmi2Status::Ok
+            }
+            None => inst.refuse(f, "FMUstate is NULL or not an FMU state of this FMU"),
+        }
+    })
+}
+
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    serialized_state: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    let f = Function::SerializeFmuState;
+    with_instance::<M>(c, f, |inst| {
+        let Some(st) = (unsafe { state_ref(state) }) else {
+            return inst.refuse(f, "FMUstate is NULL or not an FMU state of this FMU");
+        };
+        if size != st.image.len() {
+            return inst.refuse(
+                f,
+                &format!("size {size} is not the serialized size {}", st.image.len()),
+            );
+        }
+        let Some(out) = (unsafe { slice_out(serialized_state.cast::<u8>(), size) }) else {
+            return inst.refuse(f, "serializedState is NULL");
+        };
+        out.copy_from_slice(&st.image);
+        fmi2Status::Ok
+    })
+}
+
+pub unsafe fn de_serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    serialized_state: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    let f = Function::DeSerializeFmuState;
+    with_instance::<M>(c, f, |inst| {
+        if state.is_null() {
+            return inst.refuse(f, "FMUstate is NULL");
+        }
+        let Some(bytes) = (unsafe { slice_in(serialized_state.cast::<u8>(), size) }) else {
+            return inst.refuse(f, &format!("serializedState is NULL with size = {size}"));
+        };
+        if let Err(e) = snapshot::decode(bytes, M::MODEL_IDENTIFIER, M::GUID) {
+            return inst.refuse(f, &e.to_string());
+        }
+        // SAFETY: non-NULL pointer to the master's handle variable.
+        let slot = unsafe { &mut *state };
+        if slot.is_null() {
+            let image = bytes.to_vec();
+            *slot = Box::into_raw(Box::new(FmuState {
+                tag: FMU_STATE_TAG,
+                image,
+            }))
+            .cast();
+        } else {
+            let Some(st) = (unsafe { state_ref(*slot) }) else {
+                return inst.refuse(f, "*FMUstate is not an FMU state of this FMU");
+            };
+            st.image.clear();
+            st.image.extend_from_slice(bytes);
+        }
+        fmi2Status::Ok
+    })
+}
+
+// ------------------------------------------------------------------ not supported
+
+pub unsafe fn get_directional_derivative<M: Model>(
+    c: fmi2Component,
+    _v_unknown_ref: *const fmi2ValueReference,
+    _n_unknown: usize,
+    _v_known_ref: *const fmi2ValueReference,
+    _n_known: usize,
+    _dv_known: *const fmi2Real,
+    _dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    let f = Function::GetDirectionalDerivative;
+    with_instance::<M>(c, f, |inst| {
+        inst.refuse(f, "not supported (providesDirectionalDerivative is false)")
+    })
+}
+
+pub unsafe fn set_real_input_derivatives<M: Model>(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    let f = Function::SetRealInputDerivatives;
+    with_instance::<M>(c, f, |inst| {
+        inst.refuse(f, "not supported (canInterpolateInputs is false)")
+    })
+}
+
+pub unsafe fn get_real_output_derivatives<M: Model>(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    let f = Function::GetRealOutputDerivatives;
+    with_instance::<M>(c, f, |inst| {
+        inst.refuse(f, "not supported (maxOutputDerivativeOrder is 0)")
+    })
+}
+
+pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
+    // Its mask is empty: fmi2DoStep never returns fmi2Pending, so no step is ever in progress.
+    with_instance::<M>(c, Function::CancelStep, |_| fmi2Status::Error)
+}
+
+// ------------------------------------------------------------------ stepping and status
+
+pub unsafe fn do_step<M: Model>(
+    c: fmi2Component,
+    current_communication_point: fmi2Real,
+    communication_step_size: fmi2Real,
+    _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+) -> fmi2Status {
+    with_instance::<M>(c, Function::DoStep, |inst| {
+        inst.do_step(current_communication_point, communication_step_size)
+    })
+}
+
+fn unsupported_kind<M: Model>(inst: &Instance<M>, f: Function, kind: fmi2StatusKind) -> fmi2Status {
+    inst.logger.debug(&format!(
+        "{}: status kind {kind} is not provided (steps never return fmi2Pending)",
+        f.name()
+    ));
+    fmi2Status::Discard
+}
+
+pub unsafe fn get_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    let f = Function::GetStatus;
+    with_instance::<M>(c, f, |inst| {
+        if value.is_null() {
+            return inst.refuse(f, "value is NULL");
+        }
+        unsupported_kind(inst, f, kind)
+    })
+}
+
+pub unsafe fn get_real_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    let f = Function::GetRealStatus;
+    with_instance::<M>(c, f, |inst| {
+        if value.is_null() {
+            return inst.refuse(f, "value is NULL");
+        }
+        if kind == FMI2_LAST_SUCCESSFUL_TIME {
+            // SAFETY: non-NULL pointer to the master's variable.
+            unsafe { *value = inst.last_successful_time };
+            fmi2Status::Ok
+        } else {
+            unsupported_kind(inst, f, kind)
+        }
+    })
+}
+
+pub unsafe fn get_integer_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    let f = Function::GetIntegerStatus;
+    with_instance::<M>(c, f, |inst| {
+        if value.is_null() {
+            return inst.refuse(f, "value is NULL");
+        }
+        unsupported_kind(inst, f, kind)
+    })
+}
+
+pub unsafe fn get_boolean_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    let f = Function::GetBooleanStatus;
+    with_instance::<M>(c, f, |inst| {
+        if value.is_null() {
+            return inst.refuse(f, "value is NULL");
+        }
+        if kind == FMI2_TERMINATED {
+            // SAFETY: non-NULL pointer to the master's variable.
+            unsafe {
+                *value = if inst.terminated {
+                    FMI2_TRUE
+                } else {
+                    FMI2_FALSE
+                }
+            };
+            fmi2Status::Ok
+        } else {
+            unsupported_kind(inst, f, kind)
+        }
+    })
+}
+
+pub unsafe fn get_string_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    let f = Function::GetStringStatus;
+    with_instance::<M>(c, f, |inst| {
+        if value.is_null() {
+            return inst.refuse(f, "value is NULL");
+        }
+        unsupported_kind(inst, f, kind)
+    })
+}

@@ -1,0 +1,263 @@
+//! The FMI 2.0 Co-Simulation state machine and the per-function permission table.
+//!
+//! As in the Reference FMUs' `fmi2Functions.c`, each function has a bit mask of the states it may
+//! be called in; [`Function::allows`] is checked before anything else on every entry point.
+//! The masks follow the standard's table (FMI 2.0.4, section 4.2.4) with these project choices:
+//! - the layer never returns fmi2Pending, so `StepInProgress` and `StepCanceled` never occur;
+//! - the status queries are also allowed in `Error` (they only read the truthful step status);
+//! - `fmi2GetFMUstate` is refused in `Error` (a state taken there is of no use), while the other
+//!   FMU-state functions stay allowed there, so that a master can restart from a state saved earlier
+//!   as FMI 2.0 section 2.1.3 describes;
+//! - `Fatal` is entered only when fmi2Reset cannot rebuild the model; then only fmi2FreeInstance.
+
+/// Where an instance is in the Co-Simulation state machine.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    /// After a step that returned fmi2Discard (the model stopped early).
+    StepFailed,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+impl State {
+    /// Every state an instance can be in.
+    pub const ALL: [State; 7] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::StepFailed,
+        State::Terminated,
+        State::Error,
+        State::Fatal,
+    ];
+
+    const fn bit(self) -> u8 {
+        1 << (self as u8)
+    }
+
+    /// The state's name as used in log messages.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            State::Instantiated => "Instantiated",
+            State::InitializationMode => "InitializationMode",
+            State::StepComplete => "StepComplete",
+            State::StepFailed => "StepFailed",
+            State::Terminated => "Terminated",
+            State::Error => "Error",
+            State::Fatal => "Fatal",
+        }
+    }
+
+    /// Code used in the serialized FMU state.
+    #[must_use]
+    pub fn code(self) -> u8 {
+        self as u8
+    }
+
+    /// Inverse of [`State::code`].
+    #[must_use]
+    pub fn from_code(code: u8) -> Option<State> {
+        Self::ALL.into_iter().find(|s| s.code() == code)
+    }
+}
+
+const I: u8 = State::Instantiated.bit();
+const INIT: u8 = State::InitializationMode.bit();
+const SC: u8 = State::StepComplete.bit();
+const SF: u8 = State::StepFailed.bit();
+const T: u8 = State::Terminated.bit();
+const E: u8 = State::Error.bit();
+const FA: u8 = State::Fatal.bit();
+
+/// The 34 FMI 2.0 common and Co-Simulation functions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Function {
+    GetTypesPlatform,
+    GetVersion,
+    SetDebugLogging,
+    Instantiate,
+    FreeInstance,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    GetString,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    SetString,
+    GetFmuState,
+    SetFmuState,
+    FreeFmuState,
+    SerializedFmuStateSize,
+    SerializeFmuState,
+    DeSerializeFmuState,
+    GetDirectionalDerivative,
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    DoStep,
+    CancelStep,
+    GetStatus,
+    GetRealStatus,
+    GetIntegerStatus,
+    GetBooleanStatus,
+    GetStringStatus,
+}
+
+impl Function {
+    /// All 34 functions.
+    pub const ALL: [Function; 34] = [
+        Function::GetTypesPlatform,
+        Function::GetVersion,
+        Function::SetDebugLogging,
+        Function::Instantiate,
+        Function::FreeInstance,
+        Function::SetupExperiment,
+        Function::EnterInitializationMode,
+        Function::ExitInitializationMode,
+        Function::Terminate,
+        Function::Reset,
+        Function::GetReal,
+        Function::GetInteger,
+        Function::GetBoolean,
+        Function::GetString,
+        Function::SetReal,
+        Function::SetInteger,
+        Function::SetBoolean,
+        Function::SetString,
+        Function::GetFmuState,
+        Function::SetFmuState,
+        Function::FreeFmuState,
+        Function::SerializedFmuStateSize,
+        Function::SerializeFmuState,
+        Function::DeSerializeFmuState,
+        Function::GetDirectionalDerivative,
+        Function::SetRealInputDerivatives,
+        Function::GetRealOutputDerivatives,
+        Function::DoStep,
+        Function::CancelStep,
+        Function::GetStatus,
+        Function::GetRealStatus,
+        Function::GetIntegerStatus,
+        Function::GetBooleanStatus,
+        Function::GetStringStatus,
+    ];
+
+    /// The C name, e.g. `fmi2DoStep`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Function::GetTypesPlatform => "fmi2GetTypesPlatform",
+            Function::GetVersion => "fmi2GetVersion",
+            Function::SetDebugLogging => "fmi2SetDebugLogging",
+            Function::Instantiate => "fmi2Instantiate",
+            Function::FreeInstance => "fmi2FreeInstance",
+            Function::SetupExperiment => "fmi2SetupExperiment",
+            Function::EnterInitializationMode => "fmi2EnterInitializationMode",
+            Function::ExitInitializationMode => "fmi2ExitInitializationMode",
+            Function::Terminate => "fmi2Terminate",
+            Function::Reset => "fmi2Reset",
+            Function::GetReal => "fmi2GetReal",
+            Function::GetInteger => "fmi2GetInteger",
+            Function::GetBoolean => "fmi2GetBoolean",
+            Function::GetString => "fmi2GetString",
+            Function::SetReal => "fmi2SetReal",
+            Function::SetInteger => "fmi2SetInteger",
+            Function::SetBoolean => "fmi2SetBoolean",
+            Function::SetString => "fmi2SetString",
+            Function::GetFmuState => "fmi2GetFMUstate",
+            Function::SetFmuState => "fmi2SetFMUstate",
+            Function::FreeFmuState => "fmi2FreeFMUstate",
+            Function::SerializedFmuStateSize => "fmi2SerializedFMUstateSize",
+            Function::SerializeFmuState => "fmi2SerializeFMUstate",
+            Function::DeSerializeFmuState => "fmi2DeSerializeFMUstate",
+            Function::GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
+            Function::SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
+            Function::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
+            Function::DoStep => "fmi2DoStep",
+            Function::CancelStep => "fmi2CancelStep",
+            Function::GetStatus => "fmi2GetStatus",
+            Function::GetRealStatus => "fmi2GetRealStatus",
+            Function::GetIntegerStatus => "fmi2GetIntegerStatus",
+            Function::GetBooleanStatus => "fmi2GetBooleanStatus",
+            Function::GetStringStatus => "fmi2GetStringStatus",
+        }
+    }
+
+    /// Bit mask of the instance states this function may be called in. `GetTypesPlatform`,
+    /// `GetVersion` and `Instantiate` need no instance; their mask covers every instance state.
+    #[must_use]
+    pub const fn mask(self) -> u8 {
+        match self {
+            Function::GetTypesPlatform | Function::GetVersion | Function::Instantiate => {
+                I | INIT | SC | SF | T | E | FA
+            }
+            Function::FreeInstance => I | INIT | SC | SF | T | E | FA,
+            Function::SetDebugLogging | Function::Reset => I | INIT | SC | SF | T | E,
+            Function::SetupExperiment | Function::EnterInitializationMode => I,
+            Function::ExitInitializationMode => INIT,
+            Function::Terminate => SC | SF,
+            Function::GetReal
+            | Function::GetInteger
+            | Function::GetBoolean
+            | Function::GetString
+            | Function::GetDirectionalDerivative => INIT | SC | SF | T | E,
+            Function::SetReal
+            | Function::SetInteger
+            | Function::SetBoolean
+            | Function::SetString
+            | Function::SetRealInputDerivatives => I | INIT | SC,
+            Function::GetFmuState => I | INIT | SC | SF | T,
+            Function::SetFmuState
+            | Function::FreeFmuState
+            | Function::SerializedFmuStateSize
+            | Function::SerializeFmuState
+            | Function::DeSerializeFmuState => I | INIT | SC | SF | T | E,
+            Function::GetRealOutputDerivatives => SC | SF | T | E,
+            Function::DoStep => SC,
+            // The layer never returns fmi2Pending: there is never a step in progress to cancel.
+            Function::CancelStep => 0,
+            Function::GetStatus
+            | Function::GetRealStatus
+            | Function::GetIntegerStatus
+            | Function::GetBooleanStatus
+            | Function::GetStringStatus => SC | SF | T | E,
+        }
+    }
+
+    /// Whether this function may be called in `state`.
+    #[must_use]
+    pub const fn allows(self, state: State) -> bool {
+        self.mask() & state.bit() != 0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_unique_and_there_are_34() {
+        let mut names: Vec<_> = Function::ALL.iter().map(|f| f.name()).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), 34);
+    }
+
+    #[test]
+    fn state_codes_round_trip() {
+        for s in State::ALL {
+            assert_eq!(State::from_code(s.code()), Some(s));
+        }
+        assert_eq!(State::from_code(200), None);
+    }
+}
