@@ -1,1 +1,879 @@
-//! (in progress)
+//! The assembled vehicle: rigid body + main rotor + tail rotor + fuselage + empennage + engine,
+//! with the mixer; the state vector, its derivative and the outputs, and a fixed-step RK4.
+//!
+//! State vector (the study's eq. 2 with the rotor azimuth and the individual blades), SI:
+//! `[u v w p q r phi theta psi north east down | psi_rotor beta_1..4 beta_dot_1..4
+//!   lambda0 lambda1s lambda1c | Omega chi_f Q_e]` ([`VehicleState::NAMES`]).
+//!
+//! Position and altitude: the NED origin is at the reference altitude `Environment::altitude_m`,
+//! so the altitude is `altitude_m - down_m`, and ISA is evaluated there.
+//!
+//! Hub-motion terms: the blade flap equations need the hub's angular and linear acceleration,
+//! which depend on the loads the rotor itself produces. Solving that algebraic loop at every
+//! evaluation would cost a second rotor pass; GenHel instead feeds the previous evaluation's body
+//! accelerations. The pure `derivatives` therefore takes an [`AccelEstimate`] argument; `step`
+//! updates it from the end-of-step derivative; trim and linearisation pass the steady value
+//! (zero angular acceleration, 1 g specific force) so that their Jacobians are those of the
+//! quasi-steady model.
+//!
+//! Mass: the gross weight includes the main-rotor blades; the rotor's hub loads carry the blade
+//! inertial and gravity loads (the contract of `crate::rotor`), so the 6-DOF body is the airframe
+//! alone: `m = m_gross - N_b m_blade(R)` with the airframe inertias (blades excluded, as GenHel).
+
+use crate::atmosphere::isa;
+use crate::data::DataError;
+use crate::empennage::{Empennage, EmpennageOutput};
+use crate::engine::{Engine, EngineState};
+use crate::fuselage::{Fuselage, FuselageOutput};
+use crate::interference::{Interference, WashState};
+use crate::loads::{Loads, Vec3};
+use crate::mass::{MassProperties, PROJECT_AIRFRAME_ESTIMATES};
+use crate::mixer::{Mixer, PitchControls, StickPct};
+use crate::rigid_body::{BodyState, RigidBody};
+use crate::rotor::{RotorInputs, RotorOutput, RotorState};
+use crate::tail_rotor::{TailRotor, TailRotorOutput};
+use crate::units::{DEG_TO_RAD, G0_M_PER_S2, HP_TO_W, KT_TO_M_PER_S, SLUG_FT2_TO_KG_M2};
+use serde::Deserialize;
+
+/// Default integration step, s: a rotor azimuth step of about 5 deg at 27 rad/s (see
+/// `docs/airframe.md` for the convergence study).
+pub const DEFAULT_STEP_S: f64 = 0.0032;
+
+/// Where the main rotor sits and how it turns (what the assembly needs of its geometry).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RotorLayout {
+    /// Hub station, buttline and waterline, inches (FS aft, BL right, WL up positive).
+    pub hub_fs_in: f64,
+    pub hub_bl_in: f64,
+    pub hub_wl_in: f64,
+    pub omega_nominal_rad_per_s: f64,
+    pub baseline_radius_m: f64,
+    pub radius_min_m: f64,
+    pub radius_max_m: f64,
+    pub number_of_blades: usize,
+    /// Flap angle beyond which `flap_stop_hit` is raised, rad.
+    pub flap_stop_rad: f64,
+}
+
+/// What the assembly needs of a main-rotor model (the contract of `crate::rotor`).
+pub trait RotorModel {
+    /// Hub position, rotor speed and span range.
+    fn layout(&self) -> RotorLayout;
+    /// Pure evaluation: state derivative and loads (see `crate::rotor`).
+    fn evaluate(&self, x: &RotorState, u: &RotorInputs) -> RotorOutput;
+    /// Polar inertia of all blades about the shaft at a span, kg m^2.
+    fn polar_inertia_kg_m2(&self, radius_m: f64) -> f64;
+    /// Mass of one blade at a span, kg.
+    fn blade_mass_kg(&self, radius_m: f64) -> f64;
+}
+
+/// Which components contribute loads (a test configuration can switch them off).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Components {
+    pub main_rotor: bool,
+    pub tail_rotor: bool,
+    pub fuselage: bool,
+    pub empennage: bool,
+    /// Integrate rotor speed, fuel flow and engine torque; when false they are held constant.
+    pub engine: bool,
+}
+
+impl Default for Components {
+    fn default() -> Self {
+        Self {
+            main_rotor: true,
+            tail_rotor: true,
+            fuselage: true,
+            empennage: true,
+            engine: true,
+        }
+    }
+}
+
+/// Configuration of one vehicle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VehicleConfig {
+    /// Gross mass including the main-rotor blades, kg.
+    pub gross_weight_kg: f64,
+    /// CG station and waterline (and buttline), inches.
+    pub cg_fs_in: f64,
+    pub cg_wl_in: f64,
+    pub cg_bl_in: f64,
+    /// Airframe inertias about the CG (main-rotor blades excluded), kg m^2.
+    pub ixx_kg_m2: f64,
+    pub iyy_kg_m2: f64,
+    pub izz_kg_m2: f64,
+    pub ixz_kg_m2: f64,
+    /// Drive-train polar inertia other than the main-rotor blades, referred to the rotor, kg m^2.
+    pub drivetrain_inertia_kg_m2: f64,
+    /// Accessory and transmission-loss power, W.
+    pub accessory_power_w: f64,
+    /// Load switches.
+    pub components: Components,
+}
+
+#[derive(Deserialize)]
+struct Drivetrain {
+    non_blade_inertia_ref_main_rotor_slug_ft2: f64,
+    accessory_power_hp: f64,
+}
+#[derive(Deserialize)]
+struct Estimates {
+    drivetrain: Drivetrain,
+}
+
+impl VehicleConfig {
+    fn from_mass(m: Result<MassProperties, DataError>) -> Self {
+        // The embedded data files are part of the build and tested; a parse failure here is a
+        // build defect, caught by the test suite, not a run-time condition.
+        let m = m.expect("embedded mass data");
+        let e: Estimates = toml::from_str(PROJECT_AIRFRAME_ESTIMATES).expect("embedded estimates");
+        Self {
+            gross_weight_kg: m.gross_mass_kg,
+            cg_fs_in: m.cg_fs_in,
+            cg_wl_in: m.cg_wl_in,
+            cg_bl_in: m.cg_bl_in,
+            ixx_kg_m2: m.ixx_kg_m2,
+            iyy_kg_m2: m.iyy_kg_m2,
+            izz_kg_m2: m.izz_kg_m2,
+            ixz_kg_m2: m.ixz_kg_m2,
+            drivetrain_inertia_kg_m2: e.drivetrain.non_blade_inertia_ref_main_rotor_slug_ft2
+                * SLUG_FT2_TO_KG_M2,
+            accessory_power_w: e.drivetrain.accessory_power_hp * HP_TO_W,
+            components: Components::default(),
+        }
+    }
+    /// The study: 18,300 lb at the GenHel CG (project estimate, `data/project_airframe_estimates.toml`).
+    #[must_use]
+    pub fn study() -> Self {
+        Self::from_mass(MassProperties::study_18300())
+    }
+    /// TM-85890 Table 1: 16,400 lb, CG FS 360.4 / WL 247.2.
+    #[must_use]
+    pub fn genhel_16400() -> Self {
+        Self::from_mass(MassProperties::tm85890_16400())
+    }
+    /// J-GenHel: 16,000 lb, CG FS 358.0 / WL 248.2.
+    #[must_use]
+    pub fn genhel_16000() -> Self {
+        Self::from_mass(MassProperties::genhel_16000())
+    }
+}
+
+/// The air the vehicle flies in.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Environment {
+    /// Altitude of the NED origin (start / reference), m; ISA is evaluated at `altitude_m - down_m`.
+    pub altitude_m: f64,
+    /// ISA temperature offset, K.
+    pub temperature_offset_k: f64,
+    /// Wind (air velocity over the ground), NED, m/s.
+    pub wind_ned_m_per_s: Vec3,
+}
+
+impl Environment {
+    /// Sea-level standard day, no wind.
+    #[must_use]
+    pub fn sea_level() -> Self {
+        Self {
+            altitude_m: 0.0,
+            temperature_offset_k: 0.0,
+            wind_ned_m_per_s: Vec3::zeros(),
+        }
+    }
+}
+
+/// Pilot / controller inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+pub struct Controls {
+    /// Stick positions, % (see `crate::mixer` for the directions).
+    pub lateral_pct: f64,
+    pub longitudinal_pct: f64,
+    pub collective_pct: f64,
+    pub pedal_pct: f64,
+    /// Throttle, % of the fuel-control range (`crate::engine`).
+    pub throttle_pct: f64,
+    /// Morphing input: rotor radius and its rate (clamped to the span range inside).
+    pub radius_m: f64,
+    pub radius_dot_m_per_s: f64,
+}
+
+/// The full state.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+pub struct VehicleState {
+    pub body: BodyState,
+    pub rotor: RotorState,
+    pub engine: EngineState,
+}
+
+impl VehicleState {
+    /// Number of scalar states.
+    pub const LEN: usize = 27;
+    /// State names, in vector order (SI units).
+    pub const NAMES: [&'static str; Self::LEN] = [
+        "u",
+        "v",
+        "w",
+        "p",
+        "q",
+        "r",
+        "phi",
+        "theta",
+        "psi",
+        "north",
+        "east",
+        "down",
+        "psi_rotor",
+        "beta_1",
+        "beta_2",
+        "beta_3",
+        "beta_4",
+        "beta_dot_1",
+        "beta_dot_2",
+        "beta_dot_3",
+        "beta_dot_4",
+        "lambda0",
+        "lambda1s",
+        "lambda1c",
+        "omega",
+        "fuel_flow",
+        "engine_torque",
+    ];
+
+    /// The state as a flat vector.
+    #[must_use]
+    pub fn to_vec(&self) -> [f64; Self::LEN] {
+        let b = &self.body;
+        let r = &self.rotor;
+        let e = &self.engine;
+        [
+            b.u,
+            b.v,
+            b.w,
+            b.p,
+            b.q,
+            b.r,
+            b.phi,
+            b.theta,
+            b.psi,
+            b.north_m,
+            b.east_m,
+            b.down_m,
+            r.psi,
+            r.beta[0],
+            r.beta[1],
+            r.beta[2],
+            r.beta[3],
+            r.beta_dot[0],
+            r.beta_dot[1],
+            r.beta_dot[2],
+            r.beta_dot[3],
+            r.lambda[0],
+            r.lambda[1],
+            r.lambda[2],
+            e.omega_rad_per_s,
+            e.fuel_flow_kg_per_s,
+            e.engine_torque_nm,
+        ]
+    }
+
+    /// The state from a flat vector of at least [`Self::LEN`] values.
+    ///
+    /// # Panics
+    /// If `x` has fewer than [`Self::LEN`] values (use [`Self::try_from_slice`] to get an error).
+    #[must_use]
+    pub fn from_slice(x: &[f64]) -> Self {
+        Self::try_from_slice(x).expect("state vector shorter than VehicleState::LEN")
+    }
+
+    /// The state from a flat vector; `None` if it has fewer than [`Self::LEN`] values.
+    #[must_use]
+    pub fn try_from_slice(x: &[f64]) -> Option<Self> {
+        if x.len() < Self::LEN {
+            return None;
+        }
+        Some(Self {
+            body: BodyState {
+                u: x[0],
+                v: x[1],
+                w: x[2],
+                p: x[3],
+                q: x[4],
+                r: x[5],
+                phi: x[6],
+                theta: x[7],
+                psi: x[8],
+                north_m: x[9],
+                east_m: x[10],
+                down_m: x[11],
+            },
+            rotor: RotorState {
+                psi: x[12],
+                beta: [x[13], x[14], x[15], x[16]],
+                beta_dot: [x[17], x[18], x[19], x[20]],
+                lambda: [x[21], x[22], x[23]],
+            },
+            engine: EngineState {
+                omega_rad_per_s: x[24],
+                fuel_flow_kg_per_s: x[25],
+                engine_torque_nm: x[26],
+            },
+        })
+    }
+}
+
+/// Body accelerations the rotor's hub-motion terms need (GenHel uses the previous evaluation's);
+/// zero angular and 1 g specific force in steady flight (trim, linearisation).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AccelEstimate {
+    pub omega_dot_body_rad_per_s2: Vec3,
+    /// Specific force (non-gravitational force over mass) at the CG, body axes, m/s^2.
+    pub specific_force_body_m_per_s2: Vec3,
+    /// Rotor-speed rate, rad/s^2 (an extension of the contract: the rotor takes it as an input).
+    pub rotor_omega_dot_rad_per_s2: f64,
+}
+
+impl AccelEstimate {
+    /// Steady flight at attitude (phi, theta): zero angular acceleration, the specific force that
+    /// balances gravity (1 g up along the NED vertical, in body axes).
+    #[must_use]
+    pub fn steady(body: &BodyState) -> Self {
+        let g_body = body.ned_to_body() * Vec3::new(0.0, 0.0, G0_M_PER_S2);
+        Self {
+            omega_dot_body_rad_per_s2: Vec3::zeros(),
+            specific_force_body_m_per_s2: -g_body,
+            rotor_omega_dot_rad_per_s2: 0.0,
+        }
+    }
+}
+
+/// Loads of each component about the CG, body axes.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct LoadBreakdown {
+    pub main_rotor: Loads,
+    pub tail_rotor: Loads,
+    pub fuselage: Loads,
+    pub stabilator: Loads,
+    pub fin: Loads,
+    /// Gravity on the airframe (blade weight is in the main-rotor hub loads).
+    pub gravity: Loads,
+    /// Sum of all the above.
+    pub total: Loads,
+}
+
+/// Everything a user or a controller reads.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct VehicleOutputs {
+    // Main rotor.
+    pub thrust_n: f64,
+    pub torque_nm: f64,
+    pub power_induced_w: f64,
+    pub power_profile_w: f64,
+    pub power_total_w: f64,
+    pub ct: f64,
+    pub radius_m: f64,
+    pub radius_dot_m_per_s: f64,
+    pub wake_skew_rad: f64,
+    pub induced_velocity_m_per_s: f64,
+    // Tail rotor.
+    pub tail_rotor_thrust_n: f64,
+    pub tail_rotor_torque_nm: f64,
+    pub tail_rotor_power_w: f64,
+    /// Tail-rotor blade collective seen by the blades (bias and delta3 included), rad.
+    pub tail_rotor_blade_pitch_rad: f64,
+    // Controls.
+    pub theta0_rad: f64,
+    pub theta1s_rad: f64,
+    pub theta1c_rad: f64,
+    /// Tail-rotor collective from the mixer, rad.
+    pub theta0_tr_rad: f64,
+    pub stabilator_incidence_rad: f64,
+    // Flapping (multi-blade coordinates) and inflow.
+    pub beta0_rad: f64,
+    pub beta1s_rad: f64,
+    pub beta1c_rad: f64,
+    pub betad_rad: f64,
+    pub beta0_dot_rad_per_s: f64,
+    pub beta1s_dot_rad_per_s: f64,
+    pub beta1c_dot_rad_per_s: f64,
+    pub betad_dot_rad_per_s: f64,
+    pub lambda0: f64,
+    pub lambda1s: f64,
+    pub lambda1c: f64,
+    // Air data at the CG.
+    pub airspeed_m_per_s: f64,
+    pub alpha_rad: f64,
+    pub beta_rad: f64,
+    pub density_kg_per_m3: f64,
+    // Motion.
+    /// Normal load factor `-f_z / g` (1 in level flight).
+    pub load_factor: f64,
+    /// Ground speed along the heading, to its right, and vertical (up), m/s.
+    pub ground_speed_longitudinal_m_per_s: f64,
+    pub ground_speed_lateral_m_per_s: f64,
+    pub vertical_speed_up_m_per_s: f64,
+    pub altitude_m: f64,
+    /// Specific force at the CG and angular acceleration, body axes.
+    pub specific_force_body_m_per_s2: Vec3,
+    pub omega_dot_body_rad_per_s2: Vec3,
+    // Propulsion.
+    pub rotor_speed_rad_per_s: f64,
+    pub rotor_speed_dot_rad_per_s2: f64,
+    pub engine_torque_nm: f64,
+    pub engine_power_w: f64,
+    pub fuel_flow_kg_per_s: f64,
+    /// Torque the drive train demands at the main-rotor shaft (MR + TR + accessories), N m.
+    pub load_torque_nm: f64,
+    pub airframe_mass_kg: f64,
+    // Loads and flags.
+    pub loads: LoadBreakdown,
+    pub radius_clamped: bool,
+    pub flap_stop_hit: bool,
+}
+
+/// The assembled vehicle over a main-rotor model `R`.
+#[derive(Debug, Clone)]
+pub struct Vehicle<R> {
+    config: VehicleConfig,
+    rotor: R,
+    layout: RotorLayout,
+    tail_rotor: TailRotor,
+    fuselage: Fuselage,
+    empennage: Empennage,
+    interference: Interference,
+    engine: Engine,
+    mixer: Mixer,
+    airframe: RigidBody,
+    mass: MassProperties,
+    r_hub_m: Vec3,
+    r_tail_rotor_m: Vec3,
+    r_fuselage_m: Vec3,
+    r_stabilator_m: Vec3,
+    r_fin_m: Vec3,
+}
+
+impl<R: RotorModel> Vehicle<R> {
+    /// A vehicle around the given rotor model.
+    pub fn with_rotor(config: &VehicleConfig, rotor: R) -> Result<Self, DataError> {
+        let layout = rotor.layout();
+        let mass = MassProperties {
+            gross_mass_kg: config.gross_weight_kg,
+            cg_fs_in: config.cg_fs_in,
+            cg_wl_in: config.cg_wl_in,
+            cg_bl_in: config.cg_bl_in,
+            ixx_kg_m2: config.ixx_kg_m2,
+            iyy_kg_m2: config.iyy_kg_m2,
+            izz_kg_m2: config.izz_kg_m2,
+            ixz_kg_m2: config.ixz_kg_m2,
+        };
+        let airframe = RigidBody::new(
+            config.gross_weight_kg,
+            config.ixx_kg_m2,
+            config.iyy_kg_m2,
+            config.izz_kg_m2,
+            config.ixz_kg_m2,
+        )
+        .map_err(|e| DataError::Invalid {
+            file: "VehicleConfig",
+            reason: e.to_string(),
+        })?;
+        let tail_rotor = TailRotor::uh60a()?;
+        let fuselage = Fuselage::uh60a()?;
+        let empennage = Empennage::uh60a()?;
+        let r_hub_m = mass.station_to_body_m(layout.hub_fs_in, layout.hub_bl_in, layout.hub_wl_in);
+        let r_tail_rotor_m = mass.station_to_body_m(
+            tail_rotor.hub_fs_in,
+            tail_rotor.hub_bl_in,
+            tail_rotor.hub_wl_in,
+        );
+        let r_fuselage_m = mass.station_to_body_m(
+            fuselage.reference_fs_in,
+            fuselage.reference_bl_in,
+            fuselage.reference_wl_in,
+        );
+        let s = &empennage.stabilator;
+        let r_stabilator_m = mass.station_to_body_m(s.fs_in, s.bl_in, s.wl_in);
+        let f = &empennage.fin;
+        let r_fin_m = mass.station_to_body_m(f.fs_in, f.bl_in, f.wl_in);
+        Ok(Self {
+            config: *config,
+            rotor,
+            layout,
+            tail_rotor,
+            fuselage,
+            empennage,
+            interference: Interference::uh60a()?,
+            engine: Engine::t700_pair()?,
+            mixer: Mixer::uh60a()?,
+            airframe,
+            mass,
+            r_hub_m,
+            r_tail_rotor_m,
+            r_fuselage_m,
+            r_stabilator_m,
+            r_fin_m,
+        })
+    }
+
+    /// The main rotor.
+    pub fn main_rotor(&self) -> &R {
+        &self.rotor
+    }
+    pub fn tail_rotor(&self) -> &TailRotor {
+        &self.tail_rotor
+    }
+    pub fn fuselage(&self) -> &Fuselage {
+        &self.fuselage
+    }
+    pub fn empennage(&self) -> &Empennage {
+        &self.empennage
+    }
+    pub fn interference(&self) -> &Interference {
+        &self.interference
+    }
+    pub fn engine(&self) -> &Engine {
+        &self.engine
+    }
+    pub fn mixer(&self) -> &Mixer {
+        &self.mixer
+    }
+    pub fn config(&self) -> &VehicleConfig {
+        &self.config
+    }
+    /// Gross weight, CG and airframe inertias this vehicle was built with.
+    pub fn mass_properties(&self) -> &MassProperties {
+        &self.mass
+    }
+    pub fn rotor_layout(&self) -> &RotorLayout {
+        &self.layout
+    }
+    /// Main-rotor hub relative to the CG, body axes, m.
+    pub fn hub_position_m(&self) -> Vec3 {
+        self.r_hub_m
+    }
+
+    /// Radius clamped to the span range, its (possibly zeroed) rate, and whether it was clamped.
+    #[must_use]
+    pub fn clamp_radius(&self, radius_m: f64, radius_dot_m_per_s: f64) -> (f64, f64, bool) {
+        let (lo, hi) = (self.layout.radius_min_m, self.layout.radius_max_m);
+        if !radius_m.is_finite() {
+            return (self.layout.baseline_radius_m, 0.0, true);
+        }
+        if radius_m < lo {
+            (lo, radius_dot_m_per_s.max(0.0), true)
+        } else if radius_m > hi {
+            (hi, radius_dot_m_per_s.min(0.0), true)
+        } else {
+            (radius_m, radius_dot_m_per_s, false)
+        }
+    }
+
+    /// Airframe mass (gross less the blades) at a span, kg.
+    #[must_use]
+    pub fn airframe_mass_kg(&self, radius_m: f64) -> f64 {
+        self.config.gross_weight_kg
+            - self.layout.number_of_blades as f64 * self.rotor.blade_mass_kg(radius_m)
+    }
+
+    /// Rotor + drive-train polar inertia at a span, kg m^2.
+    #[must_use]
+    pub fn drive_inertia_kg_m2(&self, radius_m: f64) -> f64 {
+        self.rotor.polar_inertia_kg_m2(radius_m) + self.config.drivetrain_inertia_kg_m2
+    }
+
+    /// Pure: dx/dt and the outputs at (x, u). No interior mutability, no allocation.
+    #[must_use]
+    pub fn derivatives(
+        &self,
+        x: &VehicleState,
+        u: &Controls,
+        env: &Environment,
+        acc: &AccelEstimate,
+    ) -> (VehicleState, VehicleOutputs) {
+        let comp = self.config.components;
+        let b = &x.body;
+        let altitude_m = env.altitude_m - b.down_m;
+        let air = isa(altitude_m, env.temperature_offset_k);
+        let rho = air.density_kg_per_m3;
+        let (radius_m, radius_dot, radius_clamped) =
+            self.clamp_radius(u.radius_m, u.radius_dot_m_per_s);
+        let pitch: PitchControls = self.mixer.pitch(&StickPct {
+            lateral_pct: u.lateral_pct,
+            longitudinal_pct: u.longitudinal_pct,
+            collective_pct: u.collective_pct,
+            pedal_pct: u.pedal_pct,
+        });
+        let c_nb = b.ned_to_body();
+        let omega_b = b.omega_body_rad_per_s();
+        let v_air = b.velocity_body_m_per_s() - c_nb * env.wind_ned_m_per_s;
+        let omega_rotor = x.engine.omega_rad_per_s;
+
+        // Main rotor.
+        let r_hub = self.r_hub_m;
+        let hub_specific_force = acc.specific_force_body_m_per_s2
+            + acc.omega_dot_body_rad_per_s2.cross(&r_hub)
+            + omega_b.cross(&omega_b.cross(&r_hub));
+        let rotor_in = RotorInputs {
+            hub_velocity_body_m_per_s: v_air + omega_b.cross(&r_hub),
+            omega_body_rad_per_s: omega_b,
+            omega_dot_body_rad_per_s2: acc.omega_dot_body_rad_per_s2,
+            hub_specific_force_body_m_per_s2: hub_specific_force,
+            theta0_rad: pitch.theta0_rad,
+            theta1s_rad: pitch.theta1s_rad,
+            theta1c_rad: pitch.theta1c_rad,
+            omega_rad_per_s: omega_rotor,
+            omega_dot_rad_per_s2: acc.rotor_omega_dot_rad_per_s2,
+            radius_m,
+            radius_dot_m_per_s: radius_dot,
+            rho_kg_per_m3: rho,
+            speed_of_sound_m_per_s: air.speed_of_sound_m_per_s,
+        };
+        let rotor_out = if comp.main_rotor {
+            self.rotor.evaluate(&x.rotor, &rotor_in)
+        } else {
+            let mut o = RotorOutput::default();
+            o.state_dot.psi = omega_rotor;
+            o
+        };
+        let mr_loads = if comp.main_rotor {
+            rotor_out.hub_loads_body.applied_at(r_hub)
+        } else {
+            Loads::default()
+        };
+
+        // Interference.
+        let wash: WashState = self.interference.wash(
+            rotor_out.wake_skew_rad,
+            rotor_out.beta1c_rad,
+            if comp.main_rotor {
+                rotor_out.induced_velocity_m_per_s
+            } else {
+                0.0
+            },
+        );
+        let vi = wash.induced_velocity_m_per_s;
+
+        // Fuselage.
+        let fus_out: FuselageOutput = self.fuselage.evaluate(
+            v_air
+                + omega_b.cross(&self.r_fuselage_m)
+                + wash.fuselage.velocity_increment_m_per_s(vi),
+            rho,
+        );
+        let fus_loads = if comp.fuselage {
+            fus_out.loads_at_reference.applied_at(self.r_fuselage_m)
+        } else {
+            Loads::default()
+        };
+
+        // Empennage.
+        let airspeed = v_air.norm();
+        let veq_kt =
+            airspeed * (rho / crate::atmosphere::rho_sea_level_kg_per_m3()).sqrt() / KT_TO_M_PER_S;
+        let incidence_deg = self.empennage.schedule.incidence_deg(
+            veq_kt,
+            u.collective_pct,
+            b.q / DEG_TO_RAD,
+            acc.specific_force_body_m_per_s2.y / G0_M_PER_S2,
+        );
+        let emp_out: EmpennageOutput = self.empennage.evaluate(
+            &self.interference,
+            v_air,
+            omega_b,
+            self.r_stabilator_m,
+            self.r_fin_m,
+            &wash,
+            incidence_deg,
+            rho,
+        );
+        let (stab_loads, fin_loads) = if comp.empennage {
+            Empennage::loads_about_cg(&emp_out, self.r_stabilator_m, self.r_fin_m)
+        } else {
+            (Loads::default(), Loads::default())
+        };
+
+        // Tail rotor: in the fin's q ratio and sidewash, the fuselage downwash and the main-rotor
+        // wash at the fuselage (GenHel).
+        let (alpha_wf, psi_wf) = crate::fuselage::alpha_psi_deg(v_air);
+        let eta = self.interference.fin_q_ratio.eval(psi_wf).max(0.0).sqrt();
+        let sigma = self.interference.fin_sidewash_deg.eval(psi_wf) * DEG_TO_RAD;
+        let eps = self.interference.stab_downwash_deg.eval(alpha_wf) * DEG_TO_RAD;
+        let v_tr = Vec3::new(
+            v_air.x * eta,
+            (v_air.y - v_air.x * sigma) * eta,
+            (v_air.z - v_air.x * eps) * eta,
+        ) + wash.fuselage.velocity_increment_m_per_s(vi)
+            + omega_b.cross(&self.r_tail_rotor_m);
+        let omega_tr = omega_rotor * self.tail_rotor.gear_ratio;
+        let tr_out: TailRotorOutput = if comp.tail_rotor {
+            self.tail_rotor
+                .evaluate(v_tr, omega_tr, pitch.theta0_tr_rad, rho, airspeed)
+        } else {
+            TailRotorOutput::default()
+        };
+        let tr_loads = tr_out.loads_at_hub.applied_at(self.r_tail_rotor_m);
+
+        // Rigid body.
+        let airframe_mass = self.airframe_mass_kg(radius_m);
+        let mut body = self.airframe;
+        body.mass_kg = airframe_mass;
+        let gravity_force = c_nb * Vec3::new(0.0, 0.0, airframe_mass * G0_M_PER_S2);
+        let aero = mr_loads + tr_loads + fus_loads + stab_loads + fin_loads;
+        let (body_dot, specific_force) = body.derivatives(b, &aero, G0_M_PER_S2);
+        let omega_dot_body = Vec3::new(body_dot.p, body_dot.q, body_dot.r);
+
+        // Engine and rotor speed.
+        let load_torque = rotor_out.torque_nm
+            + self.tail_rotor.gear_ratio * tr_out.torque_nm
+            + self.config.accessory_power_w / omega_rotor.max(1.0);
+        let inertia = self.drive_inertia_kg_m2(radius_m);
+        let dr = 1e-3;
+        let inertia_rate = if radius_dot != 0.0 {
+            (self.rotor.polar_inertia_kg_m2(radius_m + dr)
+                - self.rotor.polar_inertia_kg_m2(radius_m - dr))
+                / (2.0 * dr)
+                * radius_dot
+        } else {
+            0.0
+        };
+        let engine_dot = if comp.engine {
+            self.engine.derivatives(
+                &x.engine,
+                u.throttle_pct,
+                load_torque,
+                inertia,
+                inertia_rate,
+            )
+        } else {
+            EngineState::default()
+        };
+
+        let mut rotor_dot = rotor_out.state_dot;
+        rotor_dot.psi = omega_rotor;
+        let dx = VehicleState {
+            body: body_dot,
+            rotor: rotor_dot,
+            engine: engine_dot,
+        };
+
+        // Outputs.
+        let v_ned = c_nb.transpose() * b.velocity_body_m_per_s();
+        let (sp, cp) = b.psi.sin_cos();
+        let flap_stop_hit = x
+            .rotor
+            .beta
+            .iter()
+            .any(|beta| beta.abs() >= self.layout.flap_stop_rad);
+        let gravity = Loads {
+            force_n: gravity_force,
+            moment_nm: Vec3::zeros(),
+        };
+        let out = VehicleOutputs {
+            thrust_n: rotor_out.thrust_n,
+            torque_nm: rotor_out.torque_nm,
+            power_induced_w: rotor_out.power_induced_w,
+            power_profile_w: rotor_out.power_profile_w,
+            power_total_w: rotor_out.power_total_w,
+            ct: rotor_out.ct,
+            radius_m,
+            radius_dot_m_per_s: radius_dot,
+            wake_skew_rad: rotor_out.wake_skew_rad,
+            induced_velocity_m_per_s: vi,
+            tail_rotor_thrust_n: tr_out.thrust_n,
+            tail_rotor_torque_nm: tr_out.torque_nm,
+            tail_rotor_power_w: tr_out.power_w,
+            tail_rotor_blade_pitch_rad: tr_out.theta_rad,
+            theta0_rad: pitch.theta0_rad,
+            theta1s_rad: pitch.theta1s_rad,
+            theta1c_rad: pitch.theta1c_rad,
+            theta0_tr_rad: pitch.theta0_tr_rad,
+            stabilator_incidence_rad: incidence_deg * DEG_TO_RAD,
+            beta0_rad: rotor_out.beta0_rad,
+            beta1s_rad: rotor_out.beta1s_rad,
+            beta1c_rad: rotor_out.beta1c_rad,
+            betad_rad: rotor_out.betad_rad,
+            beta0_dot_rad_per_s: rotor_out.beta0_dot,
+            beta1s_dot_rad_per_s: rotor_out.beta1s_dot,
+            beta1c_dot_rad_per_s: rotor_out.beta1c_dot,
+            betad_dot_rad_per_s: rotor_out.betad_dot,
+            lambda0: x.rotor.lambda[0],
+            lambda1s: x.rotor.lambda[1],
+            lambda1c: x.rotor.lambda[2],
+            airspeed_m_per_s: airspeed,
+            alpha_rad: v_air.z.atan2(v_air.x),
+            beta_rad: if airspeed > 1e-9 {
+                (v_air.y / airspeed).asin()
+            } else {
+                0.0
+            },
+            density_kg_per_m3: rho,
+            load_factor: -specific_force.z / G0_M_PER_S2,
+            ground_speed_longitudinal_m_per_s: v_ned.x * cp + v_ned.y * sp,
+            ground_speed_lateral_m_per_s: -v_ned.x * sp + v_ned.y * cp,
+            vertical_speed_up_m_per_s: -v_ned.z,
+            altitude_m,
+            specific_force_body_m_per_s2: specific_force,
+            omega_dot_body_rad_per_s2: omega_dot_body,
+            rotor_speed_rad_per_s: omega_rotor,
+            rotor_speed_dot_rad_per_s2: engine_dot.omega_rad_per_s,
+            engine_torque_nm: x.engine.engine_torque_nm,
+            engine_power_w: x.engine.engine_torque_nm * omega_rotor,
+            fuel_flow_kg_per_s: x.engine.fuel_flow_kg_per_s,
+            load_torque_nm: load_torque,
+            airframe_mass_kg: airframe_mass,
+            loads: LoadBreakdown {
+                main_rotor: mr_loads,
+                tail_rotor: tr_loads,
+                fuselage: fus_loads,
+                stabilator: stab_loads,
+                fin: fin_loads,
+                gravity,
+                total: aero + gravity,
+            },
+            radius_clamped,
+            flap_stop_hit,
+        };
+        (dx, out)
+    }
+
+    /// One fixed RK4 step of `dt` seconds; updates `acc` from the derivative at the end of the
+    /// step and returns the outputs there. The rotor azimuth is wrapped to [0, 2 pi).
+    pub fn step(
+        &self,
+        x: &mut VehicleState,
+        u: &Controls,
+        env: &Environment,
+        acc: &mut AccelEstimate,
+        dt: f64,
+    ) -> VehicleOutputs {
+        const N: usize = VehicleState::LEN;
+        let x0 = x.to_vec();
+        let eval = |xs: &[f64; N]| {
+            self.derivatives(&VehicleState::from_slice(xs), u, env, acc)
+                .0
+                .to_vec()
+        };
+        let add = |a: &[f64; N], k: &[f64; N], h: f64| {
+            let mut y = *a;
+            for (yi, ki) in y.iter_mut().zip(k) {
+                *yi += h * ki;
+            }
+            y
+        };
+        let k1 = eval(&x0);
+        let k2 = eval(&add(&x0, &k1, dt / 2.0));
+        let k3 = eval(&add(&x0, &k2, dt / 2.0));
+        let k4 = eval(&add(&x0, &k3, dt));
+        let mut x1 = x0;
+        for i in 0..N {
+            x1[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+        x1[12] = x1[12].rem_euclid(std::f64::consts::TAU);
+        *x = VehicleState::from_slice(&x1);
+        let (_, out) = self.derivatives(x, u, env, acc);
+        acc.omega_dot_body_rad_per_s2 = out.omega_dot_body_rad_per_s2;
+        acc.specific_force_body_m_per_s2 = out.specific_force_body_m_per_s2;
+        acc.rotor_omega_dot_rad_per_s2 = out.rotor_speed_dot_rad_per_s2;
+        out
+    }
+}
