@@ -1,0 +1,241 @@
+//! `modelDescription.xml` from the validated table, written with quick-xml's event writer
+//! (attribute values escaped by the writer). No generation date is written, so the same table
+//! always gives byte-identical XML.
+
+use crate::error::MdError;
+use crate::model::{ModelDescription, ScalarVariable, Value};
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::Writer;
+
+struct Xml {
+    w: Writer<Vec<u8>>,
+}
+
+impl Xml {
+    fn event(&mut self, e: Event<'_>) -> Result<(), MdError> {
+        self.w
+            .write_event(e)
+            .map_err(|e| MdError::Xml(e.to_string()))
+    }
+    fn start(&mut self, e: BytesStart<'_>) -> Result<(), MdError> {
+        self.event(Event::Start(e))
+    }
+    fn empty(&mut self, e: BytesStart<'_>) -> Result<(), MdError> {
+        self.event(Event::Empty(e))
+    }
+    fn end(&mut self, name: &str) -> Result<(), MdError> {
+        self.event(Event::End(BytesEnd::new(name)))
+    }
+}
+
+fn flag(b: bool) -> &'static str {
+    if b {
+        "true"
+    } else {
+        "false"
+    }
+}
+
+/// The complete `modelDescription.xml` (UTF-8).
+///
+/// # Errors
+/// [`MdError::Xml`] if the writer fails (it writes to memory, so only on a writer bug).
+pub fn model_description_xml(md: &ModelDescription) -> Result<String, MdError> {
+    let mut x = Xml {
+        w: Writer::new_with_indent(Vec::new(), b' ', 2),
+    };
+    x.event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let m = &md.model;
+    let mut root = BytesStart::new("fmiModelDescription");
+    root.push_attribute(("fmiVersion", "2.0"));
+    root.push_attribute(("modelName", m.model_name.as_str()));
+    root.push_attribute(("guid", md.guid.as_str()));
+    root.push_attribute(("description", m.description.as_str()));
+    if let Some(a) = &m.author {
+        root.push_attribute(("author", a.as_str()));
+    }
+    if let Some(v) = &m.version {
+        root.push_attribute(("version", v.as_str()));
+    }
+    if let Some(g) = &m.generation_tool {
+        root.push_attribute(("generationTool", g.as_str()));
+    }
+    root.push_attribute(("variableNamingConvention", "structured"));
+    root.push_attribute(("numberOfEventIndicators", "0"));
+    x.start(root)?;
+
+    let mut cs = BytesStart::new("CoSimulation");
+    cs.push_attribute(("modelIdentifier", m.model_identifier.as_str()));
+    cs.push_attribute(("needsExecutionTool", "false"));
+    cs.push_attribute((
+        "canHandleVariableCommunicationStepSize",
+        flag(m.can_handle_variable_communication_step_size),
+    ));
+    cs.push_attribute(("canInterpolateInputs", "false"));
+    cs.push_attribute(("maxOutputDerivativeOrder", "0"));
+    cs.push_attribute(("canRunAsynchronuously", "false"));
+    cs.push_attribute(("canBeInstantiatedOnlyOncePerProcess", "false"));
+    cs.push_attribute(("canNotUseMemoryManagementFunctions", "true"));
+    cs.push_attribute(("canGetAndSetFMUstate", flag(m.can_get_and_set_fmu_state)));
+    cs.push_attribute(("canSerializeFMUstate", flag(m.can_serialize_fmu_state)));
+    cs.push_attribute(("providesDirectionalDerivative", "false"));
+    x.empty(cs)?;
+
+    if !md.units.is_empty() {
+        x.start(BytesStart::new("UnitDefinitions"))?;
+        for u in &md.units {
+            let mut e = BytesStart::new("Unit");
+            e.push_attribute(("name", u.name.as_str()));
+            x.start(e)?;
+            let mut b = BytesStart::new("BaseUnit");
+            let exps: Vec<(&str, String)> = u
+                .base_unit
+                .exponents()
+                .into_iter()
+                .map(|(n, v)| (n, v.to_string()))
+                .collect();
+            for (n, v) in &exps {
+                b.push_attribute((*n, v.as_str()));
+            }
+            let factor = u.base_unit.factor.map(|f| f.to_string());
+            if let Some(f) = &factor {
+                b.push_attribute(("factor", f.as_str()));
+            }
+            let offset = u.base_unit.offset.map(|f| f.to_string());
+            if let Some(o) = &offset {
+                b.push_attribute(("offset", o.as_str()));
+            }
+            x.empty(b)?;
+            for d in &u.display_units {
+                let mut e = BytesStart::new("DisplayUnit");
+                let (f, o) = (d.factor.to_string(), d.offset.to_string());
+                e.push_attribute(("name", d.name.as_str()));
+                e.push_attribute(("factor", f.as_str()));
+                e.push_attribute(("offset", o.as_str()));
+                x.empty(e)?;
+            }
+            x.end("Unit")?;
+        }
+        x.end("UnitDefinitions")?;
+    }
+
+    if !m.log_categories.is_empty() {
+        x.start(BytesStart::new("LogCategories"))?;
+        for c in &m.log_categories {
+            let mut e = BytesStart::new("Category");
+            e.push_attribute(("name", c.name.as_str()));
+            e.push_attribute(("description", c.description.as_str()));
+            x.empty(e)?;
+        }
+        x.end("LogCategories")?;
+    }
+
+    if let Some(d) = &md.default_experiment {
+        let mut e = BytesStart::new("DefaultExperiment");
+        let fields = [
+            ("startTime", d.start_time),
+            ("stopTime", d.stop_time),
+            ("tolerance", d.tolerance),
+            ("stepSize", d.step_size),
+        ];
+        let texts: Vec<(&str, String)> = fields
+            .iter()
+            .filter_map(|(n, v)| v.map(|v| (*n, v.to_string())))
+            .collect();
+        for (n, v) in &texts {
+            e.push_attribute((*n, v.as_str()));
+        }
+        x.empty(e)?;
+    }
+
+    x.start(BytesStart::new("ModelVariables"))?;
+    for (i, v) in md.variables.iter().enumerate() {
+        scalar_variable(&mut x, i + 1, v)?;
+    }
+    x.end("ModelVariables")?;
+
+    x.start(BytesStart::new("ModelStructure"))?;
+    let outputs: Vec<_> = md.outputs().collect();
+    if !outputs.is_empty() {
+        x.start(BytesStart::new("Outputs"))?;
+        for (index, v) in outputs {
+            unknown(&mut x, md, index, v.dependencies.as_deref())?;
+        }
+        x.end("Outputs")?;
+    }
+    let initial: Vec<_> = md.initial_unknowns().collect();
+    if !initial.is_empty() {
+        x.start(BytesStart::new("InitialUnknowns"))?;
+        for (index, _) in initial {
+            // No dependencies attribute: an initial unknown may depend on every known
+            // (parameters and inputs), which is the truth for outputs computed at initialisation.
+            unknown(&mut x, md, index, None)?;
+        }
+        x.end("InitialUnknowns")?;
+    }
+    x.end("ModelStructure")?;
+    x.end("fmiModelDescription")?;
+
+    let mut bytes = x.w.into_inner();
+    bytes.push(b'\n');
+    String::from_utf8(bytes).map_err(|e| MdError::Xml(e.to_string()))
+}
+
+fn scalar_variable(x: &mut Xml, index: usize, v: &ScalarVariable) -> Result<(), MdError> {
+    x.event(Event::Comment(quick_xml::events::BytesText::new(&format!(
+        " index {index} "
+    ))))?;
+    let mut e = BytesStart::new("ScalarVariable");
+    let vr = v.vr.to_string();
+    e.push_attribute(("name", v.name.as_str()));
+    e.push_attribute(("valueReference", vr.as_str()));
+    e.push_attribute(("description", v.description.as_str()));
+    e.push_attribute(("causality", v.causality.as_str()));
+    e.push_attribute(("variability", v.variability.as_str()));
+    if let Some(i) = v.initial {
+        e.push_attribute(("initial", i.as_str()));
+    }
+    x.start(e)?;
+    let mut t = BytesStart::new(v.ty.as_str());
+    if let Some(u) = &v.unit {
+        t.push_attribute(("unit", u.as_str()));
+    }
+    if let Some(d) = &v.display_unit {
+        t.push_attribute(("displayUnit", d.as_str()));
+    }
+    let text = |o: &Option<Value>| o.as_ref().map(ToString::to_string);
+    let (min, max, start) = (text(&v.min), text(&v.max), text(&v.start));
+    if let Some(s) = &min {
+        t.push_attribute(("min", s.as_str()));
+    }
+    if let Some(s) = &max {
+        t.push_attribute(("max", s.as_str()));
+    }
+    if let Some(s) = &start {
+        t.push_attribute(("start", s.as_str()));
+    }
+    x.empty(t)?;
+    x.end("ScalarVariable")
+}
+
+fn unknown(
+    x: &mut Xml,
+    md: &ModelDescription,
+    index: usize,
+    dependencies: Option<&[String]>,
+) -> Result<(), MdError> {
+    let mut e = BytesStart::new("Unknown");
+    let idx = index.to_string();
+    e.push_attribute(("index", idx.as_str()));
+    let deps = dependencies.map(|d| {
+        d.iter()
+            .filter_map(|n| md.index_of(n))
+            .map(|i| i.to_string())
+            .collect::<Vec<_>>()
+            .join(" ")
+    });
+    if let Some(d) = &deps {
+        e.push_attribute(("dependencies", d.as_str()));
+    }
+    x.empty(e)
+}
