@@ -9,9 +9,13 @@ Tolerances, and why:
   in it.
 - RATE_LIMITED_TOL_M = 1e-9 m while the rate limit acts: the output is then a sum of up to 3600
   steps of rate*h, each rounded (3600 * 2.2e-16 * 9 m ~ 7e-12 m); 1e-9 m bounds that with margin.
+- Communication times: fmpy and libcosim pass k*h (to ~3e-14 s); ecos accumulates t += h and
+  drifts by up to 7e-12 s after 3600 steps (measured), i.e. at most 6e-13 m of radius at the
+  fastest profile here (0.08 m/s): still inside RADIUS_TOL_M.
 - RATE_TOL_M_PER_S = 2 * RADIUS_TOL_M / h between masters: a rate formed as a change over one
-  step divides the radius round-off by h (seen: ecos accumulates its time as t += h, so its
-  communication points drift by ulps from k*h and a ramp corner moves by ~1e-14 m).
+  step divides the radius round-off by h. At the corners of a linear ramp the derivative jumps,
+  so a time that differs by an ulp picks the other side: rate samples within CORNER_S of a corner
+  are left out of the master-to-master rate comparison (the radius, continuous, is still compared).
 - The radius rate may be the analytic derivative or the change over the last step divided by h;
   the two differ by at most h * max|d2R/dt2| / 2 (Taylor), so the rate is checked against the
   finite difference of the radius within h * max|d2R/dt2| + 1e-9 m/s.
@@ -31,6 +35,7 @@ STOP_S = 180.0
 RADIUS_TOL_M = 1e-12
 RATE_LIMITED_TOL_M = 1e-9
 RATE_TOL_M_PER_S = 2 * RADIUS_TOL_M / STEP_S
+CORNER_S = 1e-6
 TOLERANCES = {
     "rotor.radius": RADIUS_TOL_M,
     "profile.commandedRadius": RADIUS_TOL_M,
@@ -64,6 +69,30 @@ def step_rows(rows: dict) -> dict:
     """Rows at communication points after the start (fmpy also records the start time)."""
     keep = rows["time"] > 0.0
     return {k: v[keep] for k, v in rows.items()}
+
+
+def off_corners(profile: Profile, times: np.ndarray) -> np.ndarray:
+    """Mask of samples away from the linear ramp's derivative jumps (all samples if smooth)."""
+    keep = np.ones_like(times, dtype=bool)
+    if profile.shape == SHAPE_LINEAR:
+        for corner in (profile.start_time_s, profile.start_time_s + profile.duration_s):
+            keep &= np.abs(times - corner) > CORNER_S
+    return keep
+
+
+def assert_masters_agree(runs_by_master: dict, profile: Profile) -> None:
+    ref = runs_by_master["fmpy"]
+    keep = off_corners(profile, ref["time"])
+    for master, other in runs_by_master.items():
+        for name, tol in TOLERANCES.items():
+            mask = keep if name == "rotor.radiusRate" else slice(None)
+            np.testing.assert_allclose(
+                other[name][mask],
+                ref[name][mask],
+                rtol=0,
+                atol=tol,
+                err_msg=f"{master} vs fmpy: {name}",
+            )
 
 
 def expected_radius(profile: Profile, times: np.ndarray) -> np.ndarray:
@@ -119,13 +148,10 @@ def test_radius_rate_is_the_derivative(master: str, case: str, actuator_fmu) -> 
 
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_masters_agree(case: str, actuator_fmu) -> None:
-    ref = step_rows(runs.fmu_run("fmpy", actuator_fmu, CASES[case], STEP_S, STOP_S))
-    for master in MASTERS[1:]:
-        other = step_rows(runs.fmu_run(master, actuator_fmu, CASES[case], STEP_S, STOP_S))
-        for name, tol in TOLERANCES.items():
-            np.testing.assert_allclose(
-                other[name], ref[name], rtol=0, atol=tol, err_msg=f"{master} vs fmpy: {name}"
-            )
+    by_master = {
+        m: step_rows(runs.fmu_run(m, actuator_fmu, CASES[case], STEP_S, STOP_S)) for m in MASTERS
+    }
+    assert_masters_agree(by_master, Profile.from_parameters(CASES[case]))
 
 
 @pytest.mark.parametrize("master", MASTERS)

@@ -16,7 +16,7 @@ from test_actuator_cosim import (
     RADIUS_TOL_M,
     STEP_S,
     STOP_S,
-    TOLERANCES,
+    assert_masters_agree,
     expected_radius,
     step_rows,
 )
@@ -84,11 +84,6 @@ def test_set_runs_to_analytic_profile(
 
 
 @pytest.mark.parametrize("set_name", sorted(SPEC_SETS))
-def test_masters_agree_on_ssp(set_name: str, demo_ssp) -> None:
-    ref = step_rows(runs.ssp_run("fmpy", demo_ssp, set_name, STEP_S, STOP_S))
-    for master in MASTERS[1:]:
-        other = step_rows(runs.ssp_run(master, demo_ssp, set_name, STEP_S, STOP_S))
-        for name, tol in TOLERANCES.items():
-            np.testing.assert_allclose(
-                other[name], ref[name], rtol=0, atol=tol, err_msg=f"{master} vs fmpy: {name}"
-            )
+def test_masters_agree_on_ssp(set_name: str, demo_ssp, archive, actuator) -> None:
+    by_master = {m: step_rows(runs.ssp_run(m, demo_ssp, set_name, STEP_S, STOP_S)) for m in MASTERS}
+    assert_masters_agree(by_master, set_profile(archive, set_name, actuator))
