@@ -111,3 +111,11 @@ def test_null_arrays_with_zero_count_are_fine(actuator, tmp_path) -> None:
     bad = {k: STATUS_NAMES[v] for k, v in r["statuses"].items() if v != OK}
     assert not bad, f"nvr == 0 with NULL arrays refused: {bad}"
     assert r["survived"]
+
+
+def test_reset_after_error_restores_start_values(actuator, tmp_path) -> None:
+    r = run_case("reset_after_error", actuator, tmp_path)
+    assert r["status"] == ERROR
+    assert r["reset"] == OK, f"fmi2Reset after an error returned {STATUS_NAMES[r['reset']]}"
+    assert r["after_reset"] == r["fresh"]
+    assert r["survived"]

@@ -100,9 +100,7 @@ def case_inf_parameter(c: Case) -> None:
     inst = c.new()
     vr = c.vr("profile.targetRadius")
     c.result["status"] = inst.set_real([vr], [math.inf])
-    # Instantiated is not a state where Get is allowed; read back in initialisation mode.
-    inst.setup(0.0)
-    inst.enter_init()
+    # After fmi2Error the instance is in the Error state, where Get is allowed (FMI 2.0, 4.2.4).
     status, (value,) = inst.get_real([vr])
     c.result["after"] = {"status": status, "profile.targetRadius": value}
     inst.free()
@@ -152,6 +150,29 @@ def case_set_tunable_parameter(c: Case) -> None:
     c.result["status"] = inst.set_real([vr], [0.05])
     c.result["after"] = inst.get_real([vr])[1][0]
     inst.free()
+
+
+def case_reset_after_error(c: Case) -> None:
+    """fmi2Reset leaves the Error state and restores start values: a run after it equals a run
+    on a fresh instance (the first run had a different target radius)."""
+    inst = c.new()
+    assert inst.set_real([c.vr("profile.targetRadius")], [9.0]) == OK
+    inst.initialize(0.0)
+    c.run_steps(inst, 10)
+    c.result["status"] = inst.set_real([c.vr("command.radius")], [math.nan])
+    c.result["reset"] = inst.reset()
+    vrs = [c.vr("rotor.radius"), c.vr("profile.commandedRadius"), c.vr("profile.targetRadius")]
+    rows = {}
+    for label, target in [("after_reset", inst), ("fresh", c.new("fresh"))]:
+        target.initialize(0.0)
+        t_steps = []
+        for k in range(1200):  # 60 s: through half of the default profile (starts at 30 s)
+            assert target.do_step(k * 0.05, 0.05) == OK, c.logger.messages()
+            if k % 100 == 99:
+                t_steps.append(target.get_real(vrs)[1])
+        rows[label] = t_steps
+        target.free()
+    c.result.update(rows)
 
 
 UNKNOWN_VR = 987654
