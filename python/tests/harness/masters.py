@@ -12,6 +12,7 @@ import argparse
 import json
 import sys
 import tempfile
+import zipfile
 from pathlib import Path
 
 from harness import ssp as ssp_mod
@@ -21,8 +22,6 @@ NS_PER_S = 1_000_000_000
 
 
 def _variables(fmu: Path) -> dict:
-    import zipfile
-
     with tempfile.TemporaryDirectory() as tmp, zipfile.ZipFile(fmu) as z:
         z.extract("modelDescription.xml", tmp)
         return read_unpacked(Path(tmp)).variables
