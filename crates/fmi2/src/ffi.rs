@@ -12,7 +12,7 @@
 #![allow(non_snake_case)]
 
 use crate::instance::{panic_text, Instance};
-use crate::logging::Logger;
+use crate::logging::{LogCategory, Logger};
 use crate::model::{InstanceContext, Model};
 use crate::resource;
 use crate::snapshot;
@@ -87,6 +87,11 @@ unsafe fn with_instance<M: Model>(
                     inst.state.name()
                 ),
             );
+        }
+        if inst.logger.is_enabled(LogCategory::All) {
+            // Verbose: every call, by name and state (the check keeps this free when off).
+            inst.logger
+                .debug(&format!("{} in state {}", f.name(), inst.state.name()));
         }
         body(inst)
     }));

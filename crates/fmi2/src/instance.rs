@@ -254,10 +254,16 @@ impl<M: Model> Instance<M> {
     /// The variable of type `ty` with value reference `vr`, or a refusal naming it.
     fn lookup(&self, f: Function, ty: VarType, vr: u32) -> Result<&'static Variable, fmi2Status> {
         Variable::find(M::VARIABLES, ty, vr).ok_or_else(|| {
-            let other = M::VARIABLES.iter().find(|v| v.vr == vr);
-            let hint = other
-                .map(|v| format!(" ('{}' with that value reference is {:?})", v.name, v.ty))
-                .unwrap_or_default();
+            let others: Vec<String> = M::VARIABLES
+                .iter()
+                .filter(|v| v.vr == vr)
+                .map(|v| format!("'{}' is {:?}", v.name, v.ty))
+                .collect();
+            let hint = if others.is_empty() {
+                String::new()
+            } else {
+                format!(" (with that value reference: {})", others.join(", "))
+            };
             self.refuse(
                 f,
                 &format!("no {ty:?} variable has value reference {vr}{hint}"),
