@@ -18,7 +18,7 @@ use crate::resource;
 use crate::snapshot;
 use crate::state::{Function, State};
 use crate::types::*;
-use crate::variables::VarType;
+use crate::variables::{VarType, VariableIndex};
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
@@ -168,6 +168,16 @@ pub unsafe fn instantiate<M: Model>(
             }
             None => return refuse("the GUID is NULL or not UTF-8"),
         }
+        let variables = match VariableIndex::new(M::VARIABLES) {
+            Ok(v) => v,
+            Err((a, b)) => {
+                return refuse(&format!(
+                    "the model's variable table gives '{}' and '{}' the same {:?} value \
+                     reference {}",
+                    a.name, b.name, a.ty, a.vr
+                ))
+            }
+        };
         let location = if fmu_resource_location.is_null() {
             None
         } else {
@@ -211,7 +221,15 @@ pub unsafe fn instantiate<M: Model>(
             "fmi2Instantiate: instance '{name}' of {}",
             M::MODEL_IDENTIFIER
         ));
-        let inst = Instance::new(model, ctx, M::GUID.to_owned(), location, callbacks, logger);
+        let inst = Instance::new(
+            model,
+            ctx,
+            M::GUID.to_owned(),
+            location,
+            callbacks,
+            logger,
+            variables,
+        );
         Box::into_raw(Box::new(inst)).cast()
     }));
     result.unwrap_or(ptr::null_mut())

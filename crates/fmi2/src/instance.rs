@@ -7,7 +7,7 @@ use crate::model::{InstanceContext, Model, ModelError, StepOutcome};
 use crate::snapshot::{self, LayerState};
 use crate::state::{Function, State};
 use crate::types::{fmi2CallbackFunctions, fmi2Status};
-use crate::variables::{Causality, Initial, VarType, Variability, Variable};
+use crate::variables::{Causality, Initial, VarType, Variability, Variable, VariableIndex};
 use std::ffi::CString;
 
 /// The master's callback struct, copied at fmi2Instantiate.
@@ -34,6 +34,7 @@ pub struct Instance<M: Model> {
     #[allow(dead_code)]
     pub(crate) callbacks: Callbacks,
     pub(crate) logger: Logger,
+    pub(crate) variables: VariableIndex,
     /// Backing store of the pointers fmi2GetString returns: valid until the next call.
     pub(crate) strings: Vec<CString>,
 }
@@ -54,6 +55,7 @@ impl<M: Model> Instance<M> {
         resource_location: Option<String>,
         callbacks: fmi2CallbackFunctions,
         logger: Logger,
+        variables: VariableIndex,
     ) -> Self {
         Instance {
             model,
@@ -67,6 +69,7 @@ impl<M: Model> Instance<M> {
             resource_location,
             callbacks: Callbacks(callbacks),
             logger,
+            variables,
             strings: Vec::new(),
         }
     }
@@ -253,7 +256,7 @@ impl<M: Model> Instance<M> {
 
     /// The variable of type `ty` with value reference `vr`, or a refusal naming it.
     fn lookup(&self, f: Function, ty: VarType, vr: u32) -> Result<&'static Variable, fmi2Status> {
-        Variable::find(M::VARIABLES, ty, vr).ok_or_else(|| {
+        self.variables.get(ty, vr).ok_or_else(|| {
             let others: Vec<String> = M::VARIABLES
                 .iter()
                 .filter(|v| v.vr == vr)

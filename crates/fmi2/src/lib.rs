@@ -74,10 +74,24 @@
 //!
 //! # FMU state
 //! fmi2GetFMUstate stores an owned byte image (layer state + the model's `save_state` bytes); the
-//! same image is what fmi2SerializeFMUstate writes. Its format is documented in [`snapshot`]:
-//! magic `FMI2SNAP`, format version, model identifier and GUID, layer state, payload length,
-//! payload, CRC-32. De-serialisation refuses truncated, corrupt, other-version and other-model
-//! bytes with a log line.
+//! same image is what fmi2SerializeFMUstate writes ([`snapshot`]), little-endian:
+//!
+//! | offset | size | field |
+//! |---|---|---|
+//! | 0 | 8 | magic `FMI2SNAP` |
+//! | 8 | 2 | format version, `1` |
+//! | 10 | 2 + a | model identifier: length `a` (u16), UTF-8 bytes |
+//! | 12+a | 2 + g | GUID: length `g` (u16), UTF-8 bytes |
+//! | h=14+a+g | 1 | layer state code ([`State::code`]) |
+//! | h+1 | 1 | flags: bit 0 = the model asked to terminate |
+//! | h+2 | 24 | time, start time, last successful time (3 x f64) |
+//! | h+26 | 8 | payload length `n` (u64) |
+//! | h+34 | n | payload: the model's `save_state()` bytes |
+//! | h+34+n | 4 | CRC-32 (IEEE) of every byte before it |
+//!
+//! De-serialisation refuses truncated, corrupt (checksum), other-version and other-model
+//! (identifier or GUID) bytes with a log line; a de-serialised state restores into a fresh
+//! instance, in this process or another. The logging settings are not part of the state.
 //!
 //! # Logging
 //! Categories ([`LogCategory`]): `logStatusError` (every fmi2Error/fmi2Fatal the layer returns is

@@ -64,3 +64,92 @@ impl Variable {
         table.iter().find(|v| v.ty == ty && v.vr == vr)
     }
 }
+
+/// A per-instance lookup table of a model's variables by (type, value reference), built once at
+/// fmi2Instantiate so that every Get/Set looks up in O(log n) and allocates nothing.
+#[derive(Debug, Clone)]
+pub struct VariableIndex {
+    /// Sorted by (type, vr).
+    entries: Vec<(u8, u32, &'static Variable)>,
+}
+
+impl VariableIndex {
+    /// Index `table`.
+    ///
+    /// # Errors
+    /// The first variable whose (type, value reference) repeats an earlier one's: the standard
+    /// requires value references unique per base type.
+    pub fn new(table: &'static [Variable]) -> Result<Self, (&'static Variable, &'static Variable)> {
+        let mut entries: Vec<_> = table.iter().map(|v| (v.ty as u8, v.vr, v)).collect();
+        entries.sort_by_key(|&(t, vr, _)| (t, vr));
+        if let Some(w) = entries
+            .windows(2)
+            .find(|w| (w[0].0, w[0].1) == (w[1].0, w[1].1))
+        {
+            return Err((w[0].2, w[1].2));
+        }
+        Ok(VariableIndex { entries })
+    }
+
+    /// The variable of type `ty` with value reference `vr`.
+    #[must_use]
+    pub fn get(&self, ty: VarType, vr: u32) -> Option<&'static Variable> {
+        self.entries
+            .binary_search_by_key(&(ty as u8, vr), |&(t, r, _)| (t, r))
+            .ok()
+            .map(|i| self.entries[i].2)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const fn real(name: &'static str, vr: u32) -> Variable {
+        Variable {
+            name,
+            vr,
+            ty: VarType::Real,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: Initial::Calculated,
+        }
+    }
+
+    static TABLE: &[Variable] = &[
+        real("c", 30),
+        real("a", 1),
+        Variable {
+            ty: VarType::Integer,
+            ..real("i", 1)
+        },
+        real("b", 7),
+    ];
+    static DUP: &[Variable] = &[real("a", 1), real("b", 2), real("c", 1)];
+
+    #[test]
+    fn index_finds_what_find_finds() {
+        let idx = VariableIndex::new(TABLE).expect("unique");
+        for ty in [
+            VarType::Real,
+            VarType::Integer,
+            VarType::Boolean,
+            VarType::String,
+        ] {
+            for vr in 0..40 {
+                assert_eq!(
+                    idx.get(ty, vr),
+                    Variable::find(TABLE, ty, vr),
+                    "{ty:?} {vr}"
+                );
+            }
+        }
+        assert_eq!(idx.get(VarType::Integer, 1).map(|v| v.name), Some("i"));
+    }
+
+    #[test]
+    fn duplicate_value_references_are_reported() {
+        let (a, b) = VariableIndex::new(DUP).expect_err("duplicate");
+        assert_eq!((a.name, b.name), ("a", "c"));
+    }
+}

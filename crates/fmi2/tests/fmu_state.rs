@@ -326,3 +326,32 @@ fn restores_in_another_process() {
     assert_eq!(got, expected.join("\n"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn an_earlier_state_recovers_an_instance_from_the_error_state() {
+    // FMI 2.0 section 2.1.3: after fmi2Error a master may restart from a state saved earlier.
+    let fmu = prepared("recover");
+    let s = fmu.get_state();
+    let expected = run(&fmu, 0.25, 0.01, 10);
+    assert_eq!(fmu.set_state(s), fmi2Status::Ok);
+    assert_eq!(fmu.set_real(vr::U, f64::NAN), fmi2Status::Error);
+    assert_eq!(fmu.state(), State::Error);
+    let mut again: fmi2FMUstate = ptr::null_mut();
+    let refused = unsafe { ffi::get_fmu_state::<Lag>(fmu.c, &mut again) };
+    assert_eq!(
+        refused,
+        fmi2Status::Error,
+        "a state taken in Error is of no use"
+    );
+    assert_eq!(fmu.set_state(s), fmi2Status::Ok);
+    assert_eq!(fmu.state(), State::StepComplete);
+    assert_eq!(run(&fmu, 0.25, 0.01, 10), expected);
+    fmu.free_state(s);
+}
+
+#[test]
+fn instances_and_states_can_move_between_threads() {
+    fn assert_send<T: Send>() {}
+    assert_send::<fmi2::Instance<Lag>>();
+    assert_send::<fmi2::Logger>();
+}

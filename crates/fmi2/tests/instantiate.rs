@@ -225,3 +225,67 @@ fn unusable_locations_are_none_not_errors() {
     let fmu = Fmu::<Lag>::with("r", GUID, None, true).unwrap();
     assert_eq!(fmu.inst().context().resource_dir, None);
 }
+
+/// The lag with a broken variable table (two Reals with value reference 1).
+struct BadTable(Lag);
+
+static BAD: &[fmi2::Variable] = &[
+    fmi2::Variable {
+        name: "first",
+        ..common::model::VARIABLES[0]
+    },
+    fmi2::Variable {
+        name: "second",
+        ..common::model::VARIABLES[0]
+    },
+];
+
+impl Model for BadTable {
+    const MODEL_IDENTIFIER: &'static str = "BadTable";
+    const GUID: &'static str = "{bad}";
+    const VARIABLES: &'static [fmi2::Variable] = BAD;
+    fn instantiate(c: &fmi2::InstanceContext, l: &fmi2::Logger) -> Result<Self, fmi2::ModelError> {
+        Lag::instantiate(c, l).map(BadTable)
+    }
+    fn get_real(&self, vr: u32) -> Result<f64, fmi2::ModelError> {
+        self.0.get_real(vr)
+    }
+    fn set_real(&mut self, vr: u32, v: f64, l: &fmi2::Logger) -> Result<(), fmi2::ModelError> {
+        self.0.set_real(vr, v, l)
+    }
+    fn exit_initialization(&mut self, l: &fmi2::Logger) -> Result<(), fmi2::ModelError> {
+        self.0.exit_initialization(l)
+    }
+    fn do_step(&mut self, t: f64, h: f64, l: &fmi2::Logger) -> fmi2::StepOutcome {
+        self.0.do_step(t, h, l)
+    }
+    fn save_state(&self) -> Vec<u8> {
+        self.0.save_state()
+    }
+    fn restore_state(&mut self, b: &[u8]) -> Result<(), fmi2::ModelError> {
+        self.0.restore_state(b)
+    }
+}
+
+#[test]
+fn a_variable_table_with_duplicate_value_references_is_refused() {
+    let log = LogCollector::new();
+    let cb = callbacks_for(&log);
+    let c = unsafe {
+        ffi::instantiate::<BadTable>(
+            c"bad".as_ptr(),
+            FMI2_CO_SIMULATION,
+            c"{bad}".as_ptr(),
+            ptr::null(),
+            &cb,
+            FMI2_FALSE,
+            FMI2_FALSE,
+        )
+    };
+    assert!(c.is_null());
+    assert!(
+        log.contains("gives 'first' and 'second' the same Real value reference 0"),
+        "{:?}",
+        log.records()
+    );
+}
