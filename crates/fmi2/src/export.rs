@@ -21,11 +21,11 @@ macro_rules! export_fmu {
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const ::std::ffi::c_char {
-                ffi::get_types_platform::<$model>()
+                unsafe { ffi::get_types_platform::<$model>() }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetVersion() -> *const ::std::ffi::c_char {
-                ffi::get_version::<$model>()
+                unsafe { ffi::get_version::<$model>() }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetDebugLogging(
@@ -34,7 +34,7 @@ macro_rules! export_fmu {
                 n: usize,
                 categories: *const fmi2String,
             ) -> fmi2Status {
-                ffi::set_debug_logging::<$model>(c, logging_on, n, categories)
+                unsafe { ffi::set_debug_logging::<$model>(c, logging_on, n, categories) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Instantiate(
@@ -46,19 +46,21 @@ macro_rules! export_fmu {
                 visible: fmi2Boolean,
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
-                ffi::instantiate::<$model>(
-                    instance_name,
-                    fmu_type,
-                    guid,
-                    resource_location,
-                    functions,
-                    visible,
-                    logging_on,
-                )
+                unsafe {
+                    ffi::instantiate::<$model>(
+                        instance_name,
+                        fmu_type,
+                        guid,
+                        resource_location,
+                        functions,
+                        visible,
+                        logging_on,
+                    )
+                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                ffi::free_instance::<$model>(c)
+                unsafe { ffi::free_instance::<$model>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetupExperiment(
@@ -69,30 +71,32 @@ macro_rules! export_fmu {
                 stop_time_defined: fmi2Boolean,
                 stop_time: fmi2Real,
             ) -> fmi2Status {
-                ffi::setup_experiment::<$model>(
-                    c,
-                    tolerance_defined,
-                    tolerance,
-                    start_time,
-                    stop_time_defined,
-                    stop_time,
-                )
+                unsafe {
+                    ffi::setup_experiment::<$model>(
+                        c,
+                        tolerance_defined,
+                        tolerance,
+                        start_time,
+                        stop_time_defined,
+                        stop_time,
+                    )
+                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                ffi::enter_initialization_mode::<$model>(c)
+                unsafe { ffi::enter_initialization_mode::<$model>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                ffi::exit_initialization_mode::<$model>(c)
+                unsafe { ffi::exit_initialization_mode::<$model>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                ffi::terminate::<$model>(c)
+                unsafe { ffi::terminate::<$model>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                ffi::reset::<$model>(c)
+                unsafe { ffi::reset::<$model>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetReal(
@@ -101,7 +105,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *mut fmi2Real,
             ) -> fmi2Status {
-                ffi::get_real::<$model>(c, vr, nvr, value)
+                unsafe { ffi::get_real::<$model>(c, vr, nvr, value) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetInteger(
@@ -110,7 +114,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *mut fmi2Integer,
             ) -> fmi2Status {
-                ffi::get_integer::<$model>(c, vr, nvr, value)
+                unsafe { ffi::get_integer::<$model>(c, vr, nvr, value) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetBoolean(
@@ -119,7 +123,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *mut fmi2Boolean,
             ) -> fmi2Status {
-                ffi::get_boolean::<$model>(c, vr, nvr, value)
+                unsafe { ffi::get_boolean::<$model>(c, vr, nvr, value) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetString(
@@ -128,7 +132,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *mut fmi2String,
             ) -> fmi2Status {
-                ffi::get_string::<$model>(c, vr, nvr, value)
+                unsafe { ffi::get_string::<$model>(c, vr, nvr, value) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetReal(
@@ -137,7 +141,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *const fmi2Real,
             ) -> fmi2Status {
-                ffi::set_real::<$model>(c, vr, nvr, value)
+                unsafe { ffi::set_real::<$model>(c, vr, nvr, value) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetInteger(
@@ -146,7 +150,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *const fmi2Integer,
             ) -> fmi2Status {
-                ffi::set_integer::<$model>(c, vr, nvr, value)
+                unsafe { ffi::set_integer::<$model>(c, vr, nvr, value) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetBoolean(
@@ -155,7 +159,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *const fmi2Boolean,
             ) -> fmi2Status {
-                ffi::set_boolean::<$model>(c, vr, nvr, value)
+                unsafe { ffi::set_boolean::<$model>(c, vr, nvr, value) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetString(
@@ -164,28 +168,28 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *const fmi2String,
             ) -> fmi2Status {
-                ffi::set_string::<$model>(c, vr, nvr, value)
+                unsafe { ffi::set_string::<$model>(c, vr, nvr, value) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetFMUstate(
                 c: fmi2Component,
                 state: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                ffi::get_fmu_state::<$model>(c, state)
+                unsafe { ffi::get_fmu_state::<$model>(c, state) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetFMUstate(
                 c: fmi2Component,
                 state: fmi2FMUstate,
             ) -> fmi2Status {
-                ffi::set_fmu_state::<$model>(c, state)
+                unsafe { ffi::set_fmu_state::<$model>(c, state) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeFMUstate(
                 c: fmi2Component,
                 state: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                ffi::free_fmu_state::<$model>(c, state)
+                unsafe { ffi::free_fmu_state::<$model>(c, state) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
@@ -193,7 +197,7 @@ macro_rules! export_fmu {
                 state: fmi2FMUstate,
                 size: *mut usize,
             ) -> fmi2Status {
-                ffi::serialized_fmu_state_size::<$model>(c, state, size)
+                unsafe { ffi::serialized_fmu_state_size::<$model>(c, state, size) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(
@@ -202,7 +206,7 @@ macro_rules! export_fmu {
                 serialized: *mut fmi2Byte,
                 size: usize,
             ) -> fmi2Status {
-                ffi::serialize_fmu_state::<$model>(c, state, serialized, size)
+                unsafe { ffi::serialize_fmu_state::<$model>(c, state, serialized, size) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
@@ -211,7 +215,7 @@ macro_rules! export_fmu {
                 size: usize,
                 state: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                ffi::de_serialize_fmu_state::<$model>(c, serialized, size, state)
+                unsafe { ffi::de_serialize_fmu_state::<$model>(c, serialized, size, state) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
@@ -223,9 +227,11 @@ macro_rules! export_fmu {
                 dv_known: *const fmi2Real,
                 dv_unknown: *mut fmi2Real,
             ) -> fmi2Status {
-                ffi::get_directional_derivative::<$model>(
-                    c, v_unknown, n_unknown, v_known, n_known, dv_known, dv_unknown,
-                )
+                unsafe {
+                    ffi::get_directional_derivative::<$model>(
+                        c, v_unknown, n_unknown, v_known, n_known, dv_known, dv_unknown,
+                    )
+                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
@@ -235,7 +241,7 @@ macro_rules! export_fmu {
                 order: *const fmi2Integer,
                 value: *const fmi2Real,
             ) -> fmi2Status {
-                ffi::set_real_input_derivatives::<$model>(c, vr, nvr, order, value)
+                unsafe { ffi::set_real_input_derivatives::<$model>(c, vr, nvr, order, value) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
@@ -245,7 +251,7 @@ macro_rules! export_fmu {
                 order: *const fmi2Integer,
                 value: *mut fmi2Real,
             ) -> fmi2Status {
-                ffi::get_real_output_derivatives::<$model>(c, vr, nvr, order, value)
+                unsafe { ffi::get_real_output_derivatives::<$model>(c, vr, nvr, order, value) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DoStep(
@@ -254,11 +260,11 @@ macro_rules! export_fmu {
                 h: fmi2Real,
                 no_set_prior: fmi2Boolean,
             ) -> fmi2Status {
-                ffi::do_step::<$model>(c, t, h, no_set_prior)
+                unsafe { ffi::do_step::<$model>(c, t, h, no_set_prior) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                ffi::cancel_step::<$model>(c)
+                unsafe { ffi::cancel_step::<$model>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetStatus(
@@ -266,7 +272,7 @@ macro_rules! export_fmu {
                 kind: fmi2StatusKind,
                 value: *mut fmi2Status,
             ) -> fmi2Status {
-                ffi::get_status::<$model>(c, kind, value)
+                unsafe { ffi::get_status::<$model>(c, kind, value) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetRealStatus(
@@ -274,7 +280,7 @@ macro_rules! export_fmu {
                 kind: fmi2StatusKind,
                 value: *mut fmi2Real,
             ) -> fmi2Status {
-                ffi::get_real_status::<$model>(c, kind, value)
+                unsafe { ffi::get_real_status::<$model>(c, kind, value) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetIntegerStatus(
@@ -282,7 +288,7 @@ macro_rules! export_fmu {
                 kind: fmi2StatusKind,
                 value: *mut fmi2Integer,
             ) -> fmi2Status {
-                ffi::get_integer_status::<$model>(c, kind, value)
+                unsafe { ffi::get_integer_status::<$model>(c, kind, value) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetBooleanStatus(
@@ -290,7 +296,7 @@ macro_rules! export_fmu {
                 kind: fmi2StatusKind,
                 value: *mut fmi2Boolean,
             ) -> fmi2Status {
-                ffi::get_boolean_status::<$model>(c, kind, value)
+                unsafe { ffi::get_boolean_status::<$model>(c, kind, value) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetStringStatus(
@@ -298,7 +304,7 @@ macro_rules! export_fmu {
                 kind: fmi2StatusKind,
                 value: *mut fmi2String,
             ) -> fmi2Status {
-                ffi::get_string_status::<$model>(c, kind, value)
+                unsafe { ffi::get_string_status::<$model>(c, kind, value) }
             }
         };
     };

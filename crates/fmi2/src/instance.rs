@@ -222,8 +222,12 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn terminate(&mut self) -> fmi2Status {
-        self.state = State::Terminated;
-        fmi2Status::Ok
+        let r = self.model.terminate(&self.logger);
+        let status = self.unit_result(Function::Terminate, r);
+        if status <= fmi2Status::Warning {
+            self.state = State::Terminated;
+        }
+        status
     }
 
     /// Rebuild the model from its start values. If that fails the instance is unusable (Fatal).

@@ -25,13 +25,16 @@ pub struct InstanceContext {
 }
 
 /// A model's refusal, with the status the layer should return.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ModelError {
     /// fmi2Warning: the call succeeded but something was adjusted (e.g. a clamped value).
+    #[error("{0}")]
     Warning(String),
     /// fmi2Discard: the call could not be completed, the instance is still usable.
+    #[error("{0}")]
     Discard(String),
     /// fmi2Error: the call failed; the layer enters the Error state where the standard says so.
+    #[error("{0}")]
     Error(String),
 }
 
@@ -136,6 +139,11 @@ pub trait Model: Send + Sized + 'static {
 
     /// fmi2ExitInitializationMode: compute the initial state (the vehicle trims here).
     fn exit_initialization(&mut self, log: &Logger) -> Result<(), ModelError>;
+
+    /// fmi2Terminate: the simulation is over (outputs stay readable). Default: nothing to do.
+    fn terminate(&mut self, _log: &Logger) -> Result<(), ModelError> {
+        Ok(())
+    }
 
     /// Advance from `t` to `t + h` (h > 0, already checked by the layer).
     fn do_step(&mut self, t: f64, h: f64, log: &Logger) -> StepOutcome;
