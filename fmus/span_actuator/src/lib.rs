@@ -299,3 +299,5 @@ impl Model for SpanActuator {
         Ok(())
     }
 }
+
+fmi2::export_fmu!(SpanActuator);
