@@ -1,0 +1,322 @@
+//! Pack a fixture FMU and system, then inspect the archives as a master would.
+
+use fmi2_md::{ModelDescription, Value};
+use pack::fmu::{write_fmu, FmuSources};
+use pack::ssp::write_ssp;
+use pack::system::parse_system;
+use pack::PackError;
+use std::collections::BTreeSet;
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+fn fixtures() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures")
+}
+
+fn demo() -> ModelDescription {
+    ModelDescription::from_path(fixtures().join("Demo.toml")).unwrap()
+}
+
+/// A fresh scratch folder per test (removed first if a previous run left it).
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("pack-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+const FAKE_SO: &[u8] = b"\x7fELF not really a library";
+
+fn pack_demo(dir: &Path) -> PathBuf {
+    let binary = dir.join("libdemo.so");
+    std::fs::write(&binary, FAKE_SO).unwrap();
+    let src = FmuSources {
+        md: demo(),
+        binary,
+        crate_dir: fixtures().join("fmus/demo"),
+        workspace_root: fixtures(),
+    };
+    write_fmu(&src, &dir.join("dist")).unwrap().path
+}
+
+fn entries(path: &Path) -> (BTreeSet<String>, zip::ZipArchive<std::fs::File>) {
+    let z = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
+    let names = z.file_names().map(str::to_owned).collect();
+    (names, z)
+}
+
+fn read(z: &mut zip::ZipArchive<std::fs::File>, name: &str) -> Vec<u8> {
+    let mut f = z.by_name(name).unwrap();
+    let mut b = Vec::new();
+    f.read_to_end(&mut b).unwrap();
+    b
+}
+
+#[test]
+fn fmu_layout_and_contents() {
+    let dir = scratch("fmu");
+    let path = pack_demo(&dir);
+    assert_eq!(path, dir.join("dist/Demo.fmu"));
+    let (names, mut z) = entries(&path);
+    let expected: BTreeSet<String> = [
+        "modelDescription.xml",
+        "binaries/linux64/Demo.so",
+        "resources/tables/table.csv",
+        "documentation/index.html",
+    ]
+    .into_iter()
+    .map(str::to_owned)
+    .collect();
+    assert_eq!(names, expected);
+    assert_eq!(read(&mut z, "binaries/linux64/Demo.so"), FAKE_SO);
+    assert_eq!(read(&mut z, "resources/tables/table.csv"), b"x,y\n0,1\n");
+
+    let xml = String::from_utf8(read(&mut z, "modelDescription.xml")).unwrap();
+    let doc = roxmltree::Document::parse(&xml).unwrap();
+    let md = demo();
+    assert_eq!(doc.root_element().attribute("guid"), Some(md.guid.as_str()));
+    assert_eq!(
+        doc.root_element().attribute("description"),
+        Some("Demo gain <with> & characters to escape")
+    );
+    let out = doc
+        .descendants()
+        .find(|n| n.has_tag_name("Outputs"))
+        .unwrap()
+        .first_element_child()
+        .unwrap();
+    // y is variable 4 and depends directly on u, variable 3.
+    assert_eq!(out.attribute("index"), Some("4"));
+    assert_eq!(out.attribute("dependencies"), Some("3"));
+
+    let html = String::from_utf8(read(&mut z, "documentation/index.html")).unwrap();
+    let page = roxmltree::Document::parse(&html).unwrap();
+    let cells: Vec<&str> = page
+        .descendants()
+        .filter(|n| n.has_tag_name("td"))
+        .filter_map(|n| n.text())
+        .collect();
+    for v in &md.variables {
+        assert!(
+            cells.contains(&v.name.as_str()),
+            "{} missing from the table",
+            v.name
+        );
+        assert!(cells.contains(&v.description.as_str()));
+    }
+    assert!(cells.contains(&"ft"), "display unit column");
+    assert!(
+        page.descendants().any(|n| n.has_tag_name("em")),
+        "fragment kept"
+    );
+}
+
+#[test]
+fn packing_is_reproducible() {
+    let a = std::fs::read(pack_demo(&scratch("rep-a"))).unwrap();
+    let b = std::fs::read(pack_demo(&scratch("rep-b"))).unwrap();
+    assert_eq!(a, b);
+}
+
+#[test]
+fn missing_binary_is_a_clear_error() {
+    let dir = scratch("missing");
+    let src = FmuSources {
+        md: demo(),
+        binary: dir.join("libnothing.so"),
+        crate_dir: fixtures().join("fmus/demo"),
+        workspace_root: fixtures(),
+    };
+    let e = write_fmu(&src, &dir).unwrap_err();
+    assert!(matches!(e, PackError::MissingBinary { .. }));
+    assert!(e.to_string().contains("libnothing.so"));
+}
+
+const SYSTEM: &str = r#"
+connections = ["a.y -> b.u"]
+[system]
+name = "Chain"
+description = "two demos in a chain"
+[defaultExperiment]
+startTime = 0.0
+stopTime = 2.0
+[[components]]
+name = "a"
+fmu = "Demo"
+[[components]]
+name = "b"
+fmu = "Demo"
+[[parameterSets]]
+name = "double"
+description = "gain 2 on a, mode 3 on b"
+values = { "a.gain" = 2, "b.mode" = 3 }
+[[parameterSets]]
+name = "half"
+description = "gain 0.5 on a"
+values = { "a.gain" = 0.5 }
+"#;
+
+#[test]
+fn ssp_layout_references_and_parameter_sets() {
+    let dir = scratch("ssp");
+    pack_demo(&dir);
+    let sys = parse_system(SYSTEM, "chain.toml", &[demo()]).unwrap();
+    let summary = write_ssp(&sys, &dir.join("dist"), &dir.join("dist")).unwrap();
+    let (names, mut z) = entries(&summary.path);
+    assert!(names.contains("SystemStructure.ssd"));
+    assert!(names.iter().all(|n| !n.contains('\\')));
+    let ssd = String::from_utf8(read(&mut z, "SystemStructure.ssd")).unwrap();
+    // Literal prefixes: two masters match the text `ssd:`, not the namespace.
+    assert!(ssd.contains("<ssd:SystemStructureDescription") && ssd.contains("xmlns:ssc="));
+    let doc = roxmltree::Document::parse(&ssd).unwrap();
+    let root = doc.root_element();
+    assert_eq!(root.attribute("version"), Some("1.0"));
+    let systems: Vec<_> = root.children().filter(|n| n.is_element()).collect();
+    assert_eq!(systems[0].tag_name().name(), "System");
+    assert_eq!(
+        systems
+            .iter()
+            .filter(|n| n.tag_name().name() == "System")
+            .count(),
+        1
+    );
+
+    let components: Vec<_> = doc
+        .descendants()
+        .filter(|n| n.tag_name().name() == "Component")
+        .collect();
+    assert_eq!(components.len(), 2);
+    for c in &components {
+        assert_eq!(c.attribute("type"), Some("application/x-fmu-sharedlibrary"));
+        let source = c.attribute("source").unwrap();
+        assert!(names.contains(source), "{source} not in the archive");
+        for b in c
+            .descendants()
+            .filter(|n| n.tag_name().name() == "ParameterBinding")
+        {
+            let s = b.attribute("source").unwrap();
+            assert!(names.contains(s), "{s} not in the archive");
+        }
+        let connectors: BTreeSet<&str> = c
+            .descendants()
+            .filter(|n| n.tag_name().name() == "Connector")
+            .filter_map(|n| n.attribute("name"))
+            .collect();
+        // Only connected or parameterised connectors: a has y (connected) and gain; b has u
+        // (connected) and mode.
+        let want: BTreeSet<&str> = match c.attribute("name") {
+            Some("a") => ["gain", "y"].into(),
+            _ => ["mode", "u"].into(),
+        };
+        assert_eq!(connectors, want);
+    }
+    let integer_connector = doc
+        .descendants()
+        .find(|n| n.attribute("name") == Some("mode") && n.tag_name().name() == "Connector")
+        .unwrap();
+    assert_eq!(
+        integer_connector
+            .first_element_child()
+            .unwrap()
+            .tag_name()
+            .name(),
+        "Integer"
+    );
+    let conn = doc
+        .descendants()
+        .find(|n| n.tag_name().name() == "Connection")
+        .unwrap();
+    assert_eq!(
+        (
+            conn.attribute("startElement"),
+            conn.attribute("startConnector"),
+            conn.attribute("endElement"),
+            conn.attribute("endConnector")
+        ),
+        (Some("a"), Some("y"), Some("b"), Some("u"))
+    );
+
+    // The .ssv of set `double` for component a: one Real gain = 2.
+    let ssv = String::from_utf8(read(&mut z, "resources/double.a.ssv")).unwrap();
+    let sdoc = roxmltree::Document::parse(&ssv).unwrap();
+    assert_eq!(sdoc.root_element().tag_name().name(), "ParameterSet");
+    assert_eq!(sdoc.root_element().attribute("name"), Some("double"));
+    let p = sdoc
+        .descendants()
+        .find(|n| n.tag_name().name() == "Parameter")
+        .unwrap();
+    assert_eq!(p.attribute("name"), Some("gain"));
+    let real = p.first_element_child().unwrap();
+    assert_eq!(real.tag_name().name(), "Real");
+    assert_eq!(real.attribute("value"), Some("2"));
+    assert!(names.contains("resources/double.b.ssv"));
+    assert!(names.contains("resources/half.a.ssv"));
+    assert!(!names.contains("resources/half.b.ssv"));
+    assert_eq!(
+        read(&mut z, "resources/Demo.fmu"),
+        std::fs::read(dir.join("dist/Demo.fmu")).unwrap()
+    );
+}
+
+fn system_error(text: &str) -> String {
+    match parse_system(text, "bad.toml", &[demo()]) {
+        Err(e @ (PackError::System { .. } | PackError::SystemParse { .. })) => e.to_string(),
+        other => panic!("expected a system error, got {other:?}"),
+    }
+}
+
+#[test]
+fn invalid_systems_are_refused() {
+    let unknown = SYSTEM.replace("a.y -> b.u", "a.z -> b.u");
+    assert!(system_error(&unknown).contains("unknown connector"));
+    let reversed = SYSTEM.replace("a.y -> b.u", "b.u -> a.y");
+    assert!(system_error(&reversed).contains("not an output"));
+    let no_component = SYSTEM.replace("a.y -> b.u", "c.y -> b.u");
+    assert!(system_error(&no_component).contains("no component `c`"));
+    let bad_type = SYSTEM.replace("\"b.mode\" = 3", "\"b.mode\" = 3.5");
+    assert!(system_error(&bad_type).contains("Integer"));
+    let output_value = SYSTEM.replace("\"b.mode\" = 3", "\"b.y\" = 3.0");
+    assert!(system_error(&output_value).contains("not a parameter or input"));
+    let no_fmu = SYSTEM.replace(
+        "fmu = \"Demo\"\n[[components]]",
+        "fmu = \"Nope\"\n[[components]]",
+    );
+    assert!(system_error(&no_fmu).contains("no FMU `Nope`"));
+    let typo = SYSTEM.replace(
+        "[[parameterSets]]\nname = \"half\"",
+        "[[parameterSet]]\nname = \"half\"",
+    );
+    system_error(&typo);
+}
+
+#[test]
+fn span_actuator_demo_system_has_the_two_study_sets() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let md = ModelDescription::from_path(root.join("modelDescription/SpanActuator.toml")).unwrap();
+    let sys =
+        pack::system::load_system(&root.join("systems/SpanActuatorDemo.toml"), &[md]).unwrap();
+    assert_eq!(sys.name, "SpanActuatorDemo");
+    let ft = 0.3048;
+    // (set, R0 ft, R1 ft, t0 s, T s) from the task: retract 26.8 -> 22.8 ft over 60 s from 30 s,
+    // extend 26.8 -> 31.5 ft over 30 s.
+    for (name, r0, r1, t0, dur) in [
+        ("retract60", 26.8, 22.8, 30.0, 60.0),
+        ("extend30", 26.8, 31.5, 30.0, 30.0),
+    ] {
+        let set = sys.parameter_sets.iter().find(|s| s.name == name).unwrap();
+        let values = &set.values["actuator"];
+        let get = |n: &str| match values.iter().find(|(k, _)| k == n).map(|(_, v)| v) {
+            Some(Value::Real(x)) => *x,
+            other => panic!("{name}: {n} = {other:?}"),
+        };
+        // 1e-9 m: the table holds the metres to 5-6 decimals, exact for these values.
+        assert!((get("profile.initialRadius") - r0 * ft).abs() < 1e-9);
+        assert!((get("profile.targetRadius") - r1 * ft).abs() < 1e-9);
+        assert_eq!(get("profile.startTime"), t0);
+        assert_eq!(get("profile.duration"), dur);
+    }
+    assert_eq!(
+        sys.parameter_sets[0].name, "retract60",
+        "libcosim's default is the first set"
+    );
+}
