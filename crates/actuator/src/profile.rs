@@ -3,6 +3,13 @@
 use crate::error::{finite, positive, ActuatorError};
 use std::f64::consts::PI;
 
+/// Communication points are sums of step sizes and drift by ulps from the nominal times (ecos
+/// accumulates `t += h`), so a time within this relative distance of a corner of the profile
+/// (t0, t0 + T) is taken as that corner; otherwise masters disagree on which side of a corner
+/// they are (a linear ramp's rate jumps there, a step profile's radius jumps). Same relative
+/// tolerance as the FMI layer's communication-point check.
+const CORNER_REL_TOL: f64 = 1e-9;
+
 /// Ramp shape f(s).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Shape {
@@ -73,8 +80,22 @@ impl Profile {
         self.shape
     }
 
+    /// `t_s`, or the corner (t0 + T, else t0) it is within round-off of.
+    fn snap(&self, t_s: f64) -> f64 {
+        let tol = CORNER_REL_TOL * t_s.abs().max(1.0);
+        let end_s = self.start_time_s + self.duration_s;
+        if (t_s - end_s).abs() <= tol {
+            end_s
+        } else if (t_s - self.start_time_s).abs() <= tol {
+            self.start_time_s
+        } else {
+            t_s
+        }
+    }
+
     /// Normalised progress s in [0, 1]; a zero duration is a step at t0 (s = 1 from t0 on).
     fn progress(&self, t_s: f64) -> f64 {
+        let t_s = self.snap(t_s);
         if self.duration_s == 0.0 {
             return if t_s >= self.start_time_s { 1.0 } else { 0.0 };
         }
@@ -101,15 +122,17 @@ impl Profile {
     /// outside the ramp and for a step profile (whose infinite rate the actuator limits).
     #[must_use]
     pub fn rate_m_per_s(&self, t_s: f64) -> f64 {
-        let elapsed = t_s - self.start_time_s;
+        let elapsed = self.snap(t_s) - self.start_time_s;
         if self.duration_s == 0.0 || elapsed < 0.0 || elapsed >= self.duration_s {
             return 0.0;
         }
         let mean = (self.target_radius_m - self.initial_radius_m) / self.duration_s;
-        match self.shape {
+        let rate = match self.shape {
             Shape::Linear => mean,
             Shape::Smooth => mean * 0.5 * PI * (PI * elapsed / self.duration_s).sin(),
-        }
+        };
+        // + 0.0 turns the -0.0 of sin(0) into 0.0.
+        rate + 0.0
     }
 }
 
@@ -166,6 +189,25 @@ mod tests {
                 assert!((fd - p.rate_m_per_s(t)).abs() < 1e-9, "{shape:?} t={t}");
             }
         }
+    }
+
+    #[test]
+    fn times_within_round_off_of_a_corner_are_the_corner() {
+        // 1200 additions of 0.05 s land within ~1e-13 s of 60 s, on either side.
+        let p = Profile::new(8.0, 9.0, 30.0, 30.0, Shape::Linear).unwrap();
+        let slope = 1.0 / 30.0;
+        assert_eq!(p.rate_m_per_s(60.0 - 1e-13), 0.0);
+        assert_eq!(p.rate_m_per_s(60.0 + 1e-13), 0.0);
+        assert_eq!(p.rate_m_per_s(30.0 - 1e-13), slope);
+        assert_eq!(p.radius_m(60.0 - 1e-13), 9.0);
+        // Well away from a corner nothing is snapped: 1e-6 s before the end the ramp still runs.
+        assert_eq!(p.rate_m_per_s(60.0 - 1e-6), slope);
+        assert!((p.radius_m(60.0 - 1e-6) - (9.0 - slope * 1e-6)).abs() < 1e-12);
+        let step = Profile::new(8.0, 7.0, 10.0, 0.0, Shape::Linear).unwrap();
+        assert_eq!(step.radius_m(10.0 - 1e-14), 7.0);
+        // No negative zero in the output.
+        let smooth = Profile::new(8.0, 7.0, 10.0, 5.0, Shape::Smooth).unwrap();
+        assert!(smooth.rate_m_per_s(10.0).is_sign_positive());
     }
 
     #[test]
