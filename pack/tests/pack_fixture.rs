@@ -17,12 +17,27 @@ fn demo() -> ModelDescription {
     ModelDescription::from_path(fixtures().join("Demo.toml")).unwrap()
 }
 
-/// A fresh scratch folder per test (removed first if a previous run left it).
-fn scratch(name: &str) -> PathBuf {
+/// A fresh scratch folder per test, removed when the guard drops.
+struct Scratch(PathBuf);
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+impl std::ops::Deref for Scratch {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.0
+    }
+}
+
+fn scratch(name: &str) -> Scratch {
     let d = std::env::temp_dir().join(format!("pack-test-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
-    d
+    Scratch(d)
 }
 
 const FAKE_SO: &[u8] = b"\x7fELF not really a library";
@@ -113,8 +128,9 @@ fn fmu_layout_and_contents() {
 
 #[test]
 fn packing_is_reproducible() {
-    let a = std::fs::read(pack_demo(&scratch("rep-a"))).unwrap();
-    let b = std::fs::read(pack_demo(&scratch("rep-b"))).unwrap();
+    let (da, db) = (scratch("rep-a"), scratch("rep-b"));
+    let a = std::fs::read(pack_demo(&da)).unwrap();
+    let b = std::fs::read(pack_demo(&db)).unwrap();
     assert_eq!(a, b);
 }
 
