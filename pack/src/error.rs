@@ -32,6 +32,12 @@ pub enum PackError {
     Metadata(String),
     #[error("no cdylib for `{crate_name}` at {path} (build it, or drop --skip-build)")]
     MissingBinary { crate_name: String, path: PathBuf },
+    #[error("{path} does not contain GUID {guid} of modelDescription/{id}.toml: the binary is stale (rebuild it, or drop --skip-build)")]
+    StaleBinary {
+        path: PathBuf,
+        guid: String,
+        id: String,
+    },
     #[error("{origin}: {source}")]
     SystemParse {
         origin: String,

@@ -43,6 +43,16 @@ pub fn write_fmu(src: &FmuSources, dist: &Path) -> Result<FmuSummary, PackError>
         crate_name: src.md.model.crate_name.clone(),
         path: src.binary.clone(),
     })?;
+    // The binary compiles the GUID in (generated from the same table); finding it proves the
+    // binary and the XML about to be written belong together.
+    let guid = src.md.guid.as_bytes();
+    if !binary.windows(guid.len()).any(|w| w == guid) {
+        return Err(PackError::StaleBinary {
+            path: src.binary.clone(),
+            guid: src.md.guid.clone(),
+            id: id.clone(),
+        });
+    }
     let path = dist.join(format!("{id}.fmu"));
     let mut zip = Archive::create(&path)?;
     zip.add(

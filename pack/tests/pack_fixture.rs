@@ -40,11 +40,16 @@ fn scratch(name: &str) -> Scratch {
     Scratch(d)
 }
 
-const FAKE_SO: &[u8] = b"\x7fELF not really a library";
+/// Stands in for the cdylib: not a library, but it carries the GUID as a real one does.
+fn fake_so() -> Vec<u8> {
+    let mut b = b"\x7fELF not really a library ".to_vec();
+    b.extend_from_slice(demo().guid.as_bytes());
+    b
+}
 
 fn pack_demo(dir: &Path) -> PathBuf {
     let binary = dir.join("libdemo.so");
-    std::fs::write(&binary, FAKE_SO).unwrap();
+    std::fs::write(&binary, fake_so()).unwrap();
     let src = FmuSources {
         md: demo(),
         binary,
@@ -83,7 +88,7 @@ fn fmu_layout_and_contents() {
     .map(str::to_owned)
     .collect();
     assert_eq!(names, expected);
-    assert_eq!(read(&mut z, "binaries/linux64/Demo.so"), FAKE_SO);
+    assert_eq!(read(&mut z, "binaries/linux64/Demo.so"), fake_so());
     assert_eq!(read(&mut z, "resources/tables/table.csv"), b"x,y\n0,1\n");
 
     let xml = String::from_utf8(read(&mut z, "modelDescription.xml")).unwrap();
@@ -146,6 +151,27 @@ fn missing_binary_is_a_clear_error() {
     let e = write_fmu(&src, &dir).unwrap_err();
     assert!(matches!(e, PackError::MissingBinary { .. }));
     assert!(e.to_string().contains("libnothing.so"));
+}
+
+#[test]
+fn a_binary_without_the_tables_guid_is_refused() {
+    let dir = scratch("stale");
+    let binary = dir.join("libdemo.so");
+    std::fs::write(
+        &binary,
+        b"\x7fELF built from another table {00000000-0000-8000-8000-000000000000}",
+    )
+    .unwrap();
+    let src = FmuSources {
+        md: demo(),
+        binary,
+        crate_dir: fixtures().join("fmus/demo"),
+        workspace_root: fixtures(),
+    };
+    assert!(matches!(
+        write_fmu(&src, &dir),
+        Err(PackError::StaleBinary { .. })
+    ));
 }
 
 const SYSTEM: &str = r#"
