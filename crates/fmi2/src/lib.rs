@@ -96,12 +96,20 @@
 //! # Logging
 //! Categories ([`LogCategory`]): `logStatusError` (every fmi2Error/fmi2Fatal the layer returns is
 //! explained here), `logStatusWarning` (warnings and discards), `logEvents` (model events: trim
-//! results, saturation), `logAll` (verbose). Errors and warnings are on from fmi2Instantiate;
+//! results, saturation), `logAll` (verbose: one line per call, naming the function and the
+//! state; free when off). Errors and warnings are on from fmi2Instantiate;
 //! events and verbose follow `loggingOn`. fmi2SetDebugLogging with `nCategories == 0` switches
 //! every category; with a list, the listed ones; an unknown name is an error. Every call passes
 //! the master's `componentEnvironment` and the instance name, with `"%s"` as the format.
 //!
 //! Instances share nothing (no global mutable state) and may be driven from different threads.
+//!
+//! # Testing a model through the layer
+//! `tests/common/mod.rs` drives any [`Model`] through the [`ffi`] functions exactly as a master
+//! does, with the `fmi2-test-logger` crate (in `crates/fmi2/test-logger`) as the logger: a real
+//! C-variadic `fmi2CallbackLogger`, compiled from C because stable Rust cannot define one, that
+//! formats with `vsnprintf` and collects the messages. `tests/export.rs` loads the example FMU
+//! binary with dlopen and checks that exactly the 34 functions are exported.
 
 pub mod ffi;
 pub mod instance;
