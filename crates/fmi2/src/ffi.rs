@@ -9,7 +9,6 @@
 //! can (NULL pointers, NULL arrays with a non-zero length, FMU-state handles) and refuses the rest
 //! of the contract's breaches it can see with fmi2Error.
 #![allow(clippy::missing_safety_doc)]
-#![allow(non_snake_case)]
 
 use crate::instance::{panic_text, Instance};
 use crate::logging::{LogCategory, Logger};
@@ -88,11 +87,11 @@ unsafe fn with_instance<M: Model>(
                 ),
             );
         }
-        if inst.logger.is_enabled(LogCategory::All) {
-            // Verbose: every call, by name and state (the check keeps this free when off).
-            inst.logger
-                .debug(&format!("{} in state {}", f.name(), inst.state.name()));
-        }
+        // Verbose: every call, by name and state (formatted only when on, into the logger's
+        // buffer: no allocation).
+        let (name, state) = (f.name(), inst.state.name());
+        inst.logger
+            .log_fmt(LogCategory::All, format_args!("{name} in state {state}"));
         body(inst)
     }));
     result.unwrap_or_else(|payload| {

@@ -7,7 +7,9 @@
 //! category to `on`; with a list it sets only the listed ones.
 
 use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use std::cell::RefCell;
 use std::ffi::{c_void, CStr, CString};
+use std::fmt::{self, Write as _};
 
 /// The log categories every FMU of the project declares (names as in `logCategories`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -89,12 +91,16 @@ impl Default for Environment {
 /// Hands messages to the master's logger with the instance name and componentEnvironment.
 ///
 /// `Logger::default()` logs nothing (for unit tests of models outside an FMU).
+///
+/// Messages are assembled in a buffer the logger keeps, so that logging (the verbose line on
+/// every call in particular) allocates nothing once the buffer has grown to the longest message.
 #[derive(Debug, Default)]
 pub struct Logger {
     callback: Option<fmi2CallbackLogger>,
     environment: Environment,
     instance_name: CString,
     enabled: [bool; 4],
+    buffer: RefCell<String>,
 }
 
 impl Logger {
@@ -111,6 +117,7 @@ impl Logger {
             environment: Environment(environment),
             instance_name: to_c_string(instance_name),
             enabled: [true, true, logging_on, logging_on],
+            buffer: RefCell::new(String::with_capacity(256)),
         }
     }
 
@@ -137,13 +144,37 @@ impl Logger {
     }
 
     pub fn log(&self, category: LogCategory, message: &str) {
+        self.log_fmt(category, format_args!("{message}"));
+    }
+
+    /// Log a formatted message; nothing is formatted when the category is off.
+    pub fn log_fmt(&self, category: LogCategory, args: fmt::Arguments<'_>) {
         if !self.is_enabled(category) {
             return;
         }
+        match self.buffer.try_borrow_mut() {
+            Ok(mut buf) => {
+                buf.clear();
+                let _ = buf.write_fmt(args);
+                // The C side reads up to the first NUL: replace interior ones, then terminate.
+                if buf.contains('\0') {
+                    *buf = buf.replace('\0', "\u{fffd}");
+                }
+                buf.push('\0');
+                self.emit(category, buf.as_ptr().cast());
+            }
+            // Only if the master's logger re-entered the FMU while we were logging.
+            Err(_) => {
+                let text = to_c_string(&args.to_string());
+                self.emit(category, text.as_ptr());
+            }
+        }
+    }
+
+    fn emit(&self, category: LogCategory, text: *const std::ffi::c_char) {
         if let Some(callback) = self.callback {
-            let text = to_c_string(message);
-            // SAFETY: the master gave this callback for this environment; the message is passed
-            // through "%s" so that any '%' in it is not read as a format directive.
+            // SAFETY: the master gave this callback for this environment; `text` is
+            // NUL-terminated and passed through "%s" so that a '%' in it is not a directive.
             unsafe {
                 callback(
                     self.environment.0,
@@ -151,7 +182,7 @@ impl Logger {
                     category.status(),
                     category.c_name().as_ptr(),
                     c"%s".as_ptr(),
-                    text.as_ptr(),
+                    text,
                 );
             }
         }

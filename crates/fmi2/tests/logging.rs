@@ -137,3 +137,33 @@ fn unknown_or_null_categories_are_errors_and_change_nothing() {
     }
     assert!(fmu.logged(&["categories[1] is NULL"]));
 }
+
+#[test]
+fn the_reused_message_buffer_never_leaks_an_earlier_message() {
+    let log = fmi2_test_logger::LogCollector::new();
+    let logger = fmi2::Logger::new(Some(c_logger()), log.as_env(), "buf", true);
+    logger.event("a long first message, longer than the next");
+    logger.event("short");
+    logger.log_fmt(fmi2::LogCategory::All, format_args!("n = {}", 42));
+    logger.warning("nul\0inside %s");
+    let msgs: Vec<_> = log
+        .records()
+        .into_iter()
+        .map(|r| (r.category, r.message))
+        .collect();
+    assert_eq!(
+        msgs,
+        [
+            (
+                "logEvents".to_owned(),
+                "a long first message, longer than the next".to_owned()
+            ),
+            ("logEvents".to_owned(), "short".to_owned()),
+            ("logAll".to_owned(), "n = 42".to_owned()),
+            (
+                "logStatusWarning".to_owned(),
+                "nul\u{fffd}inside %s".to_owned()
+            ),
+        ]
+    );
+}
