@@ -355,3 +355,20 @@ fn instances_and_states_can_move_between_threads() {
     assert_send::<fmi2::Instance<Lag>>();
     assert_send::<fmi2::Logger>();
 }
+
+#[test]
+fn get_fmu_state_refuses_to_overwrite_something_that_is_not_a_state() {
+    let fmu = prepared("overwrite-junk");
+    let mut junk = [0u64; 8];
+    let mut s: fmi2FMUstate = junk.as_mut_ptr().cast();
+    assert_eq!(
+        unsafe { ffi::get_fmu_state::<Lag>(fmu.c, &mut s) },
+        fmi2Status::Error
+    );
+    assert!(fmu.logged(&["fmi2GetFMUstate", "not an FMU state of this FMU"]));
+    assert_eq!(junk, [0u64; 8], "the foreign memory was not written");
+    assert_eq!(
+        unsafe { ffi::get_fmu_state::<Lag>(fmu.c, ptr::null_mut()) },
+        fmi2Status::Error
+    );
+}

@@ -258,3 +258,25 @@ fn a_reset_that_cannot_rebuild_the_model_is_fatal() {
     assert_eq!(fmu.reset(), fmi2Status::Error);
     assert_eq!(fmu.get_real(vr::TAU), Err(fmi2Status::Error));
 }
+
+#[test]
+fn setup_experiment_refuses_impossible_times() {
+    let fmu = Fmu::<Lag>::new("setup");
+    unsafe {
+        assert_eq!(
+            ffi::setup_experiment::<Lag>(fmu.c, 0, 0.0, f64::NAN, 0, 0.0),
+            fmi2Status::Error
+        );
+        assert_eq!(
+            ffi::setup_experiment::<Lag>(fmu.c, 0, 0.0, 1.0, 1, 0.5),
+            fmi2Status::Error
+        );
+        assert!(fmu.logged(&["fmi2SetupExperiment", "stop time 0.5"]));
+        // Tolerance is ignored; a stop time equal to the start is allowed.
+        assert_eq!(
+            ffi::setup_experiment::<Lag>(fmu.c, 1, -3.0, 1.0, 1, 1.0),
+            fmi2Status::Ok
+        );
+    }
+    assert_eq!(fmu.state(), State::Instantiated);
+}

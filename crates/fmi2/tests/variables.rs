@@ -278,3 +278,21 @@ fn string_pointers_stay_valid_until_the_next_call() {
     assert_eq!(fmu.set_string(vr::LABEL, "renamed"), fmi2Status::Ok);
     assert_eq!(fmu.get_string(vr::LABEL).as_deref(), Ok("renamed"));
 }
+
+#[test]
+fn a_string_that_is_not_utf8_is_refused() {
+    let fmu = Fmu::<Lag>::new("utf8");
+    let bad = [0xffu8, 0xfe, 0];
+    let s = unsafe {
+        ffi::set_string::<Lag>(
+            fmu.c,
+            [vr::LABEL].as_ptr(),
+            1,
+            [bad.as_ptr().cast()].as_ptr(),
+        )
+    };
+    assert_eq!(s, fmi2Status::Error);
+    assert!(fmu.logged(&["fmi2SetString", "value[0] is NULL or not UTF-8"]));
+    fmu.init(0.0);
+    assert_eq!(fmu.get_string(vr::LABEL).as_deref(), Ok("lag"));
+}
