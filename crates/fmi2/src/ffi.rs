@@ -9,16 +9,15 @@
 //! can (NULL pointers, NULL arrays with a non-zero length, FMU-state handles) and refuses the rest
 //! of the contract's breaches it can see with fmi2Error.
 #![allow(clippy::missing_safety_doc)]
-#![allow(non_snake_case)]
 
 use crate::instance::{panic_text, Instance};
-use crate::logging::Logger;
+use crate::logging::{LogCategory, Logger};
 use crate::model::{InstanceContext, Model};
 use crate::resource;
 use crate::snapshot;
 use crate::state::{Function, State};
 use crate::types::*;
-use crate::variables::VarType;
+use crate::variables::{VarType, VariableIndex};
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
@@ -88,6 +87,11 @@ unsafe fn with_instance<M: Model>(
                 ),
             );
         }
+        // Verbose: every call, by name and state (formatted only when on, into the logger's
+        // buffer: no allocation).
+        let (name, state) = (f.name(), inst.state.name());
+        inst.logger
+            .log_fmt(LogCategory::All, format_args!("{name} in state {state}"));
         body(inst)
     }));
     result.unwrap_or_else(|payload| {
@@ -163,6 +167,16 @@ pub unsafe fn instantiate<M: Model>(
             }
             None => return refuse("the GUID is NULL or not UTF-8"),
         }
+        let variables = match VariableIndex::new(M::VARIABLES) {
+            Ok(v) => v,
+            Err((a, b)) => {
+                return refuse(&format!(
+                    "the model's variable table gives '{}' and '{}' the same {:?} value \
+                     reference {}",
+                    a.name, b.name, a.ty, a.vr
+                ))
+            }
+        };
         let location = if fmu_resource_location.is_null() {
             None
         } else {
@@ -206,7 +220,15 @@ pub unsafe fn instantiate<M: Model>(
             "fmi2Instantiate: instance '{name}' of {}",
             M::MODEL_IDENTIFIER
         ));
-        let inst = Instance::new(model, ctx, M::GUID.to_owned(), location, callbacks, logger);
+        let inst = Instance::new(
+            model,
+            ctx,
+            M::GUID.to_owned(),
+            location,
+            callbacks,
+            logger,
+            variables,
+        );
         Box::into_raw(Box::new(inst)).cast()
     }));
     result.unwrap_or(ptr::null_mut())

@@ -7,7 +7,7 @@ use crate::model::{InstanceContext, Model, ModelError, StepOutcome};
 use crate::snapshot::{self, LayerState};
 use crate::state::{Function, State};
 use crate::types::{fmi2CallbackFunctions, fmi2Status};
-use crate::variables::{Causality, Initial, VarType, Variability, Variable};
+use crate::variables::{Causality, Initial, VarType, Variability, Variable, VariableIndex};
 use std::ffi::CString;
 
 /// The master's callback struct, copied at fmi2Instantiate.
@@ -34,6 +34,7 @@ pub struct Instance<M: Model> {
     #[allow(dead_code)]
     pub(crate) callbacks: Callbacks,
     pub(crate) logger: Logger,
+    pub(crate) variables: VariableIndex,
     /// Backing store of the pointers fmi2GetString returns: valid until the next call.
     pub(crate) strings: Vec<CString>,
 }
@@ -54,6 +55,7 @@ impl<M: Model> Instance<M> {
         resource_location: Option<String>,
         callbacks: fmi2CallbackFunctions,
         logger: Logger,
+        variables: VariableIndex,
     ) -> Self {
         Instance {
             model,
@@ -67,6 +69,7 @@ impl<M: Model> Instance<M> {
             resource_location,
             callbacks: Callbacks(callbacks),
             logger,
+            variables,
             strings: Vec::new(),
         }
     }
@@ -219,8 +222,12 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn terminate(&mut self) -> fmi2Status {
-        self.state = State::Terminated;
-        fmi2Status::Ok
+        let r = self.model.terminate(&self.logger);
+        let status = self.unit_result(Function::Terminate, r);
+        if status <= fmi2Status::Warning {
+            self.state = State::Terminated;
+        }
+        status
     }
 
     /// Rebuild the model from its start values. If that fails the instance is unusable (Fatal).
@@ -253,11 +260,17 @@ impl<M: Model> Instance<M> {
 
     /// The variable of type `ty` with value reference `vr`, or a refusal naming it.
     fn lookup(&self, f: Function, ty: VarType, vr: u32) -> Result<&'static Variable, fmi2Status> {
-        Variable::find(M::VARIABLES, ty, vr).ok_or_else(|| {
-            let other = M::VARIABLES.iter().find(|v| v.vr == vr);
-            let hint = other
-                .map(|v| format!(" ('{}' with that value reference is {:?})", v.name, v.ty))
-                .unwrap_or_default();
+        self.variables.get(ty, vr).ok_or_else(|| {
+            let others: Vec<String> = M::VARIABLES
+                .iter()
+                .filter(|v| v.vr == vr)
+                .map(|v| format!("'{}' is {:?}", v.name, v.ty))
+                .collect();
+            let hint = if others.is_empty() {
+                String::new()
+            } else {
+                format!(" (with that value reference: {})", others.join(", "))
+            };
             self.refuse(
                 f,
                 &format!("no {ty:?} variable has value reference {vr}{hint}"),

@@ -74,20 +74,42 @@
 //!
 //! # FMU state
 //! fmi2GetFMUstate stores an owned byte image (layer state + the model's `save_state` bytes); the
-//! same image is what fmi2SerializeFMUstate writes. Its format is documented in [`snapshot`]:
-//! magic `FMI2SNAP`, format version, model identifier and GUID, layer state, payload length,
-//! payload, CRC-32. De-serialisation refuses truncated, corrupt, other-version and other-model
-//! bytes with a log line.
+//! same image is what fmi2SerializeFMUstate writes ([`snapshot`]), little-endian:
+//!
+//! | offset | size | field |
+//! |---|---|---|
+//! | 0 | 8 | magic `FMI2SNAP` |
+//! | 8 | 2 | format version, `1` |
+//! | 10 | 2 + a | model identifier: length `a` (u16), UTF-8 bytes |
+//! | 12+a | 2 + g | GUID: length `g` (u16), UTF-8 bytes |
+//! | h=14+a+g | 1 | layer state code ([`State::code`]) |
+//! | h+1 | 1 | flags: bit 0 = the model asked to terminate |
+//! | h+2 | 24 | time, start time, last successful time (3 x f64) |
+//! | h+26 | 8 | payload length `n` (u64) |
+//! | h+34 | n | payload: the model's `save_state()` bytes |
+//! | h+34+n | 4 | CRC-32 (IEEE) of every byte before it |
+//!
+//! De-serialisation refuses truncated, corrupt (checksum), other-version and other-model
+//! (identifier or GUID) bytes with a log line; a de-serialised state restores into a fresh
+//! instance, in this process or another. The logging settings are not part of the state.
 //!
 //! # Logging
 //! Categories ([`LogCategory`]): `logStatusError` (every fmi2Error/fmi2Fatal the layer returns is
 //! explained here), `logStatusWarning` (warnings and discards), `logEvents` (model events: trim
-//! results, saturation), `logAll` (verbose). Errors and warnings are on from fmi2Instantiate;
+//! results, saturation), `logAll` (verbose: one line per call, naming the function and the
+//! state; free when off). Errors and warnings are on from fmi2Instantiate;
 //! events and verbose follow `loggingOn`. fmi2SetDebugLogging with `nCategories == 0` switches
 //! every category; with a list, the listed ones; an unknown name is an error. Every call passes
 //! the master's `componentEnvironment` and the instance name, with `"%s"` as the format.
 //!
 //! Instances share nothing (no global mutable state) and may be driven from different threads.
+//!
+//! # Testing a model through the layer
+//! `tests/common/mod.rs` drives any [`Model`] through the [`ffi`] functions exactly as a master
+//! does, with the `fmi2-test-logger` crate (in `crates/fmi2/test-logger`) as the logger: a real
+//! C-variadic `fmi2CallbackLogger`, compiled from C because stable Rust cannot define one, that
+//! formats with `vsnprintf` and collects the messages. `tests/export.rs` loads the example FMU
+//! binary with dlopen and checks that exactly the 34 functions are exported.
 
 pub mod ffi;
 pub mod instance;
