@@ -14,8 +14,9 @@ Tolerances, and why:
   fastest profile here (0.08 m/s): still inside RADIUS_TOL_M.
 - RATE_TOL_M_PER_S = 2 * RADIUS_TOL_M / h between masters: a rate formed as a change over one
   step divides the radius round-off by h. At the corners of a linear ramp the derivative jumps,
-  so a time that differs by an ulp picks the other side: rate samples within CORNER_S of a corner
-  are left out of the master-to-master rate comparison (the radius, continuous, is still compared).
+  and ecos's drifting time lands an ulp before the corner where the others land on it; the FMU
+  takes a communication point within round-off of a corner as the corner, so the rates agree
+  there too, and the comparison covers every sample.
 - The radius rate may be the analytic derivative or the change over the last step divided by h;
   the two differ by at most h * max|d2R/dt2| / 2 (Taylor), so the rate is checked against the
   finite difference of the radius within h * max|d2R/dt2| + 1e-9 m/s.
@@ -35,7 +36,6 @@ STOP_S = 180.0
 RADIUS_TOL_M = 1e-12
 RATE_LIMITED_TOL_M = 1e-9
 RATE_TOL_M_PER_S = 2 * RADIUS_TOL_M / STEP_S
-CORNER_S = 1e-6
 TOLERANCES = {
     "rotor.radius": RADIUS_TOL_M,
     "profile.commandedRadius": RADIUS_TOL_M,
@@ -71,24 +71,13 @@ def step_rows(rows: dict) -> dict:
     return {k: v[keep] for k, v in rows.items()}
 
 
-def off_corners(profile: Profile, times: np.ndarray) -> np.ndarray:
-    """Mask of samples away from the linear ramp's derivative jumps (all samples if smooth)."""
-    keep = np.ones_like(times, dtype=bool)
-    if profile.shape == SHAPE_LINEAR:
-        for corner in (profile.start_time_s, profile.start_time_s + profile.duration_s):
-            keep &= np.abs(times - corner) > CORNER_S
-    return keep
-
-
-def assert_masters_agree(runs_by_master: dict, profile: Profile) -> None:
+def assert_masters_agree(runs_by_master: dict) -> None:
     ref = runs_by_master["fmpy"]
-    keep = off_corners(profile, ref["time"])
     for master, other in runs_by_master.items():
         for name, tol in TOLERANCES.items():
-            mask = keep if name == "rotor.radiusRate" else slice(None)
             np.testing.assert_allclose(
-                other[name][mask],
-                ref[name][mask],
+                other[name],
+                ref[name],
                 rtol=0,
                 atol=tol,
                 err_msg=f"{master} vs fmpy: {name}",
@@ -151,7 +140,7 @@ def test_masters_agree(case: str, actuator_fmu) -> None:
     by_master = {
         m: step_rows(runs.fmu_run(m, actuator_fmu, CASES[case], STEP_S, STOP_S)) for m in MASTERS
     }
-    assert_masters_agree(by_master, Profile.from_parameters(CASES[case]))
+    assert_masters_agree(by_master)
 
 
 @pytest.mark.parametrize("master", MASTERS)

@@ -84,6 +84,6 @@ def test_set_runs_to_analytic_profile(
 
 
 @pytest.mark.parametrize("set_name", sorted(SPEC_SETS))
-def test_masters_agree_on_ssp(set_name: str, demo_ssp, archive, actuator) -> None:
+def test_masters_agree_on_ssp(set_name: str, demo_ssp) -> None:
     by_master = {m: step_rows(runs.ssp_run(m, demo_ssp, set_name, STEP_S, STOP_S)) for m in MASTERS}
-    assert_masters_agree(by_master, set_profile(archive, set_name, actuator))
+    assert_masters_agree(by_master)
