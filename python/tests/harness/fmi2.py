@@ -253,6 +253,8 @@ class ScalarVariable:
     causality: str
     variability: str
     start: str | None
+    min: str | None = None
+    max: str | None = None
 
 
 @dataclass
@@ -300,6 +302,8 @@ def read_unpacked(root: Path) -> UnpackedFmu:
             causality=sv.get("causality", "local"),
             variability=sv.get("variability", "continuous"),
             start=type_el.get("start"),
+            min=type_el.get("min"),
+            max=type_el.get("max"),
         )
     de = md.find("DefaultExperiment")
     step = float(de.get("stepSize")) if de is not None and de.get("stepSize") else None

@@ -3,6 +3,10 @@
 `python -m harness.misuse <case> <unpacked-fmu-dir> --out result.json` runs one case and writes what
 happened: the status of the offending call, values read before and after, every logged record, and
 whether a fresh instance still works afterwards (the process and the library survived).
+
+The cases work on any FMU of the project: the variables they misuse are picked by role from the
+model description (the first Real input, output, fixed and tunable parameter), and the result
+names them so the test can ask for the name in the logged reason.
 """
 
 from __future__ import annotations
@@ -17,6 +21,29 @@ from harness.fmi2 import OK, Fmi2Library, Instance, Logger, read_unpacked
 
 BAD_GUID = "{00000000-0000-0000-0000-000000000000}"
 H_S = 0.01
+MISSING_ROLE_EXIT = 3
+
+
+class MissingRole(Exception):
+    """The FMU has no variable for this case (the test skips it)."""
+
+
+ROLES = {
+    "input": lambda v: v.causality == "input",
+    "output": lambda v: v.causality == "output",
+    "fixed": lambda v: v.causality == "parameter" and v.variability == "fixed",
+    "tunable": lambda v: v.causality == "parameter" and v.variability == "tunable",
+}
+
+
+def pick_roles(variables) -> dict[str, str]:
+    """The first Real variable of each role, in model-description order."""
+    names = {}
+    for role, test in ROLES.items():
+        match = [v.name for v in variables.values() if v.type == "Real" and test(v)]
+        if match:
+            names[role] = match[0]
+    return names
 
 
 class Case:
@@ -24,10 +51,27 @@ class Case:
         self.fmu = read_unpacked(root)
         self.lib = Fmi2Library(self.fmu.so_path)
         self.logger = Logger()
-        self.result: dict = {}
+        self.names = pick_roles(self.fmu.variables)
+        self.result: dict = {"names": self.names}
 
     def vr(self, name: str) -> int:
         return self.fmu.var(name).vr
+
+    def role(self, role: str) -> int:
+        """Value reference of the variable playing `role` (the case needs one)."""
+        if role not in self.names:
+            raise MissingRole(role)
+        return self.vr(self.names[role])
+
+    def other_valid_value(self, role: str) -> float:
+        """A value inside [min, max] and different from the start value."""
+        v = self.fmu.var(self.names[role])
+        start = float(v.start)
+        if v.max is not None and float(v.max) != start:
+            return (start + float(v.max)) / 2.0
+        if v.min is not None and float(v.min) != start:
+            return (start + float(v.min)) / 2.0
+        return start + 1.0
 
     def new(self, name: str = "misuse", guid: str | None = None) -> Instance:
         return Instance(
@@ -63,10 +107,11 @@ class Case:
         inst.free()
         return ok
 
-    def radius(self, inst: Instance) -> dict:
-        names = ["rotor.radius", "command.radius"]
-        status, values = inst.get_real([self.vr(n) for n in names])
-        return {"status": status, **dict(zip(names, values, strict=True))}
+    def observe(self, inst: Instance) -> dict:
+        """Status and values of the output and input roles."""
+        roles = [r for r in ("output", "input") if r in self.names]
+        status, values = inst.get_real([self.role(r) for r in roles])
+        return {"status": status, **dict(zip(roles, values, strict=True))}
 
 
 def case_wrong_guid(c: Case) -> None:
@@ -90,19 +135,20 @@ def case_exit_init_without_enter(c: Case) -> None:
 def case_nan_input(c: Case) -> None:
     inst = c.initialised()
     c.run_steps(inst, 10)
-    c.result["before"] = c.radius(inst)
-    c.result["status"] = inst.set_real([c.vr("command.radius")], [math.nan])
-    c.result["after"] = c.radius(inst)
+    vr = c.role("input")
+    c.result["before"] = c.observe(inst)
+    c.result["status"] = inst.set_real([vr], [math.nan])
+    c.result["after"] = c.observe(inst)
     inst.free()
 
 
 def case_inf_parameter(c: Case) -> None:
+    vr = c.role("fixed")
     inst = c.new()
-    vr = c.vr("profile.targetRadius")
     c.result["status"] = inst.set_real([vr], [math.inf])
     # After fmi2Error the instance is in the Error state, where Get is allowed (FMI 2.0, 4.2.4).
     status, (value,) = inst.get_real([vr])
-    c.result["after"] = {"status": status, "profile.targetRadius": value}
+    c.result["after"] = {"status": status, "fixed": value}
     inst.free()
 
 
@@ -125,50 +171,52 @@ def case_step_nan(c: Case) -> None:
 
 
 def case_set_output(c: Case) -> None:
+    vr = c.role("output")
     inst = c.initialised()
     c.run_steps(inst, 5)
-    vr = c.vr("rotor.radius")
     c.result["before"] = inst.get_real([vr])[1][0]
-    c.result["status"] = inst.set_real([vr], [7.5])
+    c.result["status"] = inst.set_real([vr], [c.result["before"] + 1.0])
     c.result["after"] = inst.get_real([vr])[1][0]
     inst.free()
 
 
 def case_set_fixed_parameter(c: Case) -> None:
+    vr = c.role("fixed")
     inst = c.initialised()
-    vr = c.vr("profile.targetRadius")
     c.result["before"] = inst.get_real([vr])[1][0]
-    c.result["status"] = inst.set_real([vr], [7.0])
+    c.result["status"] = inst.set_real([vr], [c.other_valid_value("fixed")])
     c.result["after"] = inst.get_real([vr])[1][0]
     inst.free()
 
 
 def case_set_tunable_parameter(c: Case) -> None:
     """The positive control of the two above: a tunable parameter may change after init."""
+    vr = c.role("tunable")
     inst = c.initialised()
-    vr = c.vr("limits.rate")
-    c.result["status"] = inst.set_real([vr], [0.05])
+    c.result["value"] = c.other_valid_value("tunable")
+    c.result["status"] = inst.set_real([vr], [c.result["value"]])
     c.result["after"] = inst.get_real([vr])[1][0]
     inst.free()
 
 
 def case_reset_after_error(c: Case) -> None:
     """fmi2Reset leaves the Error state and restores start values: a run after it equals a run
-    on a fresh instance (the first run had a different target radius)."""
+    on a fresh instance (the first run had another value of a fixed parameter)."""
+    fixed, bad = c.role("fixed"), c.role("input")
     inst = c.new()
-    assert inst.set_real([c.vr("profile.targetRadius")], [9.0]) == OK
+    assert inst.set_real([fixed], [c.other_valid_value("fixed")]) == OK
     inst.initialize(0.0)
     c.run_steps(inst, 10)
-    c.result["status"] = inst.set_real([c.vr("command.radius")], [math.nan])
+    c.result["status"] = inst.set_real([bad], [math.nan])
     c.result["reset"] = inst.reset()
-    vrs = [c.vr("rotor.radius"), c.vr("profile.commandedRadius"), c.vr("profile.targetRadius")]
+    vrs = [c.role("output"), fixed]
     rows = {}
     for label, target in [("after_reset", inst), ("fresh", c.new("fresh"))]:
         target.initialize(0.0)
         t_steps = []
-        for k in range(1200):  # 60 s: through half of the default profile (starts at 30 s)
+        for k in range(200):
             assert target.do_step(k * 0.05, 0.05) == OK, c.logger.messages()
-            if k % 100 == 99:
+            if k % 20 == 19:
                 t_steps.append(target.get_real(vrs)[1])
         rows[label] = t_steps
         target.free()
@@ -223,7 +271,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, required=True)
     a = p.parse_args(argv)
     c = Case(a.root)
-    CASES[a.case](c)
+    try:
+        CASES[a.case](c)
+    except MissingRole as e:
+        print(f"{c.fmu.model_identifier} has no Real variable of role {e}", file=sys.stderr)
+        return MISSING_ROLE_EXIT
     c.result["survived"] = c.fresh_instance_works()
     c.result["log"] = [r.__dict__ for r in c.logger.records]
     a.out.write_text(json.dumps(c.result))
