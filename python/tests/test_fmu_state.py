@@ -6,7 +6,8 @@ from __future__ import annotations
 
 import pytest
 
-from harness.fmi2 import OK, STATUS_NAMES
+from harness.fmi2 import OK, STATUS_NAMES, unpack_fmu
+from harness.paths import DIST_DIR, dist_fmus
 from harness.state import N_STEPS, SPLIT_STEP
 from harness.subproc import run_json
 
@@ -56,3 +57,25 @@ def test_damaged_state_refused(mode: str, saved, actuator, tmp_path) -> None:
         f"; fmi2SetFMUstate then returned {STATUS_NAMES[r['set']]}" if r["set"] is not None else ""
     )
     assert any(rec["status"] >= 3 for rec in r["log"]), "refusal without an error log line"
+
+
+# The same round trip for every FMU in dist/, with its start values and all its Real outputs.
+GENERIC = ["--params", "{}", "--split", "100", "--steps", "200", "--all-outputs"]
+FMUS = dist_fmus() or [None]
+
+
+@pytest.mark.parametrize("fmu_path", FMUS, ids=lambda p: p.stem if p else "no-fmu-in-dist")
+def test_every_fmu_restores_in_new_process(fmu_path, tmp_path) -> None:
+    if fmu_path is None:
+        pytest.fail(f"no FMU in {DIST_DIR}: run `cargo run --release --bin pack`", pytrace=False)
+    root = unpack_fmu(fmu_path, tmp_path / fmu_path.stem).root
+    state_file = tmp_path / "state.bin"
+    args = [str(root), "--state-file", str(state_file), *GENERIC]
+    saved = run_json("harness.state", ["save", *args], tmp_path / "save.json")
+    restored = run_json("harness.state", ["restore", *args], tmp_path / "restore.json")
+    assert saved["replayed"] == saved["uninterrupted"]
+    assert restored["restored"] == saved["uninterrupted"]
+    refused = run_json(
+        "harness.state", ["refuse", *args, "--mode", "flip-middle"], tmp_path / "refuse.json"
+    )
+    assert refused["deserialize"] != OK, "a state with a flipped byte was accepted"

@@ -5,7 +5,12 @@ from __future__ import annotations
 
 from harness.fmi2 import OK, STATUS_NAMES, Instance, UnpackedFmu
 
-OUTPUTS = ["rotor.radius", "rotor.radiusRate", "profile.commandedRadius"]
+OUTPUTS = ["rotor.radius", "rotor.radiusRate", "profile.commandedRadius"]  # SpanActuator's
+
+
+def real_outputs(fmu: UnpackedFmu) -> list[str]:
+    """Every Real output of an FMU, in model-description order."""
+    return [v.name for v in fmu.variables.values() if v.causality == "output" and v.type == "Real"]
 
 
 def apply_parameters(fmu: UnpackedFmu, inst: Instance, params: dict) -> None:
@@ -21,9 +26,17 @@ def start(fmu: UnpackedFmu, inst: Instance, params: dict) -> None:
     inst.initialize(0.0)
 
 
-def steps(fmu: UnpackedFmu, inst: Instance, first: int, last: int, h_s: float) -> list[list[float]]:
-    """Steps number first..last-1 (communication point k*h); the outputs after each."""
-    vrs = [fmu.var(n).vr for n in OUTPUTS]
+def steps(
+    fmu: UnpackedFmu,
+    inst: Instance,
+    first: int,
+    last: int,
+    h_s: float,
+    outputs: list[str] | None = None,
+) -> list[list[float]]:
+    """Steps number first..last-1 (communication point k*h); the outputs after each (by default
+    SpanActuator's three)."""
+    vrs = [fmu.var(n).vr for n in (outputs or OUTPUTS)]
     rows = []
     for k in range(first, last):
         status = inst.do_step(k * h_s, h_s)

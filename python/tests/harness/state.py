@@ -25,23 +25,32 @@ N_STEPS = 1800  # 90 s
 PARAMS = {"profile.startTime": 20.0, "limits.rate": 0.025}  # the rate limit is active at the split
 
 
-def _instance(fmu, lib) -> Instance:
-    inst = Instance(lib, fmu.guid, fmu.resource_uri, name="state")
-    drive.start(fmu, inst, PARAMS)
-    return inst
+class Run:
+    def __init__(self, fmu, lib, params: dict, split: int, n_steps: int, all_outputs: bool):
+        self.fmu, self.lib, self.params = fmu, lib, params
+        self.split, self.n_steps = split, n_steps
+        self.outputs = drive.real_outputs(fmu) if all_outputs else None
+
+    def instance(self) -> Instance:
+        inst = Instance(self.lib, self.fmu.guid, self.fmu.resource_uri, name="state")
+        drive.start(self.fmu, inst, self.params)
+        return inst
+
+    def steps(self, inst: Instance, first: int, last: int) -> list[list[float]]:
+        return drive.steps(self.fmu, inst, first, last, H_S, self.outputs)
 
 
-def save(fmu, lib, state_file: Path) -> dict:
-    inst = _instance(fmu, lib)
-    before = drive.steps(fmu, inst, 0, SPLIT_STEP, H_S)
+def save(run: Run, state_file: Path) -> dict:
+    inst = run.instance()
+    before = run.steps(inst, 0, run.split)
     status, state = inst.get_state()
     assert status == OK, inst.logger.messages()
     status, data = inst.serialize(state)
     assert status == OK and data, inst.logger.messages()
     state_file.write_bytes(data)
-    uninterrupted = drive.steps(fmu, inst, SPLIT_STEP, N_STEPS, H_S)
+    uninterrupted = run.steps(inst, run.split, run.n_steps)
     assert inst.set_state(state) == OK, inst.logger.messages()
-    replayed = drive.steps(fmu, inst, SPLIT_STEP, N_STEPS, H_S)
+    replayed = run.steps(inst, run.split, run.n_steps)
     assert inst.free_state(state) == OK
     inst.free()
     return {
@@ -52,12 +61,12 @@ def save(fmu, lib, state_file: Path) -> dict:
     }
 
 
-def restore(fmu, lib, state_file: Path) -> dict:
-    inst = _instance(fmu, lib)
+def restore(run: Run, state_file: Path) -> dict:
+    inst = run.instance()
     status, state = inst.deserialize(state_file.read_bytes())
     assert status == OK, inst.logger.messages()
     assert inst.set_state(state) == OK, inst.logger.messages()
-    restored = drive.steps(fmu, inst, SPLIT_STEP, N_STEPS, H_S)
+    restored = run.steps(inst, run.split, run.n_steps)
     inst.free_state(state)
     inst.free()
     return {"restored": restored}
@@ -78,8 +87,8 @@ def damage(data: bytes, mode: str) -> bytes:
     raise ValueError(mode)
 
 
-def refuse(fmu, lib, state_file: Path, mode: str) -> dict:
-    inst = _instance(fmu, lib)
+def refuse(run: Run, state_file: Path, mode: str) -> dict:
+    inst = run.instance()
     status, state = inst.deserialize(damage(state_file.read_bytes(), mode))
     result = {"deserialize": status, "set": None}
     if status == OK:  # it should not be, but then see whether the bogus state is accepted
@@ -95,16 +104,21 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("root", type=Path)
     p.add_argument("--state-file", type=Path, required=True)
     p.add_argument("--mode")
+    p.add_argument("--params", help="JSON start values (default: the rate-limited actuator case)")
+    p.add_argument("--split", type=int, default=SPLIT_STEP)
+    p.add_argument("--steps", type=int, default=N_STEPS)
+    p.add_argument("--all-outputs", action="store_true", help="record every Real output")
     p.add_argument("--out", type=Path, required=True)
     a = p.parse_args(argv)
     fmu = read_unpacked(a.root)
-    lib = Fmi2Library(fmu.so_path)
+    params = PARAMS if a.params is None else json.loads(a.params)
+    run = Run(fmu, Fmi2Library(fmu.so_path), params, a.split, a.steps, a.all_outputs)
     if a.action == "save":
-        result = save(fmu, lib, a.state_file)
+        result = save(run, a.state_file)
     elif a.action == "restore":
-        result = restore(fmu, lib, a.state_file)
+        result = restore(run, a.state_file)
     else:
-        result = refuse(fmu, lib, a.state_file, a.mode)
+        result = refuse(run, a.state_file, a.mode)
     a.out.write_text(json.dumps(result))
     return 0
 
