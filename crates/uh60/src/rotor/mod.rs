@@ -12,6 +12,20 @@
 
 use crate::loads::{Loads, Vec3};
 
+pub mod blade;
+pub mod disk;
+pub mod element;
+pub mod flap;
+pub mod inflow;
+pub mod isolated;
+mod main_rotor;
+
+pub use crate::morphing::BladeProperties;
+pub use blade::{BladeElements, BladeGeometry, MAX_ELEMENTS};
+pub use element::SectionModel;
+pub use flap::FlapStops;
+pub use main_rotor::{BladeMassModel, MainRotor, RotorConfig, RotorGeometry};
+
 /// Dynamic states of the main rotor.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct RotorState {
@@ -89,4 +103,16 @@ pub struct RotorOutput {
     pub induced_velocity_m_per_s: f64,
     /// Thrust and hub aerodynamic moment coefficients that force the inflow (for outputs).
     pub ct: f64,
+    /// First-harmonic aerodynamic loading coefficients that force lambda1s, lambda1c.
+    pub c1s: f64,
+    pub c1c: f64,
+    /// Power not in the induced / profile split (propulsive and climb work of the rotor force
+    /// on the air, flapping work), W: `power_total_w - power_induced_w - power_profile_w`.
+    pub power_remainder_w: f64,
+    /// The radius input was outside the morphing range and was clamped (the caller logs).
+    pub radius_clamped: bool,
+    /// Radius actually used, m.
+    pub radius_used_m: f64,
+    /// A blade is on a flap stop.
+    pub flap_stop_hit: bool,
 }

@@ -1,0 +1,563 @@
+//! `MainRotor`: construction from the UH-60A data and the per-instant evaluation.
+//!
+//! Conventions (tested in `tests/rotor_conventions.rs`):
+//! - shaft axes: the body axes turned 3 deg nose-down about y (GenHel ITHSH = -3 deg: the
+//!   shaft, and the thrust, lean forward); x forward, y right, z down along the shaft;
+//! - psi_b from the tail boom, counter-clockwise seen from above: the advancing blade is on the
+//!   right at psi_b = 90 deg;
+//! - blade pitch `theta = theta0 + twist(r) + theta1c cos(psi_b + d_sp) + theta1s sin(psi_b + d_sp)
+//!   - tan(delta3) beta` with the swashplate phase d_sp (GenHel DELSP = -9.7 deg; 0 gives the
+//!   contract's formula exactly); delta3 = 0 on the UH-60A main rotor;
+//! - flap beta positive up; multi-blade coordinates
+//!   `beta0 = sum beta_k / 4`, `beta1c = sum beta_k cos psi_k / 2`, `beta1s = sum beta_k sin psi_k / 2`,
+//!   `betad = sum (-1)^k beta_k / 4`; beta1c > 0 is the disk tilted forward (low at the nose,
+//!   psi = 180 deg), beta1s > 0 tilted to the left (low on the retreating side).
+
+use std::f64::consts::{FRAC_PI_2, TAU};
+
+use super::blade::{BladeElements, BladeGeometry};
+use super::element::{element_loads, ElementAir, ElementSection, SectionModel};
+use super::flap::{
+    blade_acceleration, flap_acceleration, inertial_hub_loads, BladeFrame, BladeMass, FlapStops,
+    HubMotion,
+};
+use super::inflow::{DiskFlow, InflowForcing, PittPeters};
+use super::{RotorInputs, RotorOutput, RotorState};
+use crate::airfoil::RotorAirfoils;
+use crate::data::{self, DataError};
+use crate::loads::{Loads, Vec3};
+use crate::morphing::{BladeProperties, MorphingBlade};
+use crate::units::{DEG_TO_RAD, FT_TO_M};
+
+/// Fixed geometry of the main rotor installation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RotorGeometry {
+    pub hub_fs_in: f64,
+    pub hub_bl_in: f64,
+    pub hub_wl_in: f64,
+    /// Forward tilt of the shaft, rad (positive: thrust leans forward).
+    pub shaft_forward_tilt_rad: f64,
+    pub omega_nominal_rad_per_s: f64,
+    pub baseline_radius_m: f64,
+    pub number_of_blades: usize,
+}
+
+/// Where the blade's mass properties come from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BladeMassModel {
+    /// The project's variable-span blade at the current radius (the default).
+    Morphing,
+    /// Uniform mass per unit length from the hinge to the tip (closed-form checks).
+    Uniform { mass_per_m: f64 },
+}
+
+/// Modelling choices of the main rotor.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RotorConfig {
+    /// Blade elements per blade (default from the convergence study in `docs/rotor.md`).
+    pub elements_per_blade: usize,
+    /// Tip-loss factor B: no lift outboard of B R (CR-166309 BTLMR = 0.97; 1 = none, as J-GenHel).
+    pub tip_loss_factor: f64,
+    /// Swashplate phase angle added to psi_b in the cyclic pitch, rad (GenHel DELSP).
+    pub swashplate_phase_rad: f64,
+    /// Pitch-flap coupling tan(delta3).
+    pub delta3_tan: f64,
+    pub section_model: SectionModel,
+    pub geometry: BladeGeometry,
+    pub mass_model: BladeMassModel,
+    pub flap_stops: FlapStops,
+    /// Integrate the Pitt-Peters states (false: lambda_dot = 0, inflow frozen at the state).
+    pub inflow_dynamics: bool,
+}
+
+/// Default elements per blade (convergence study, `docs/rotor.md`).
+pub const DEFAULT_ELEMENTS_PER_BLADE: usize = 15;
+
+#[derive(serde::Deserialize)]
+struct ParamsFile {
+    main_rotor: Mr,
+}
+
+#[derive(serde::Deserialize)]
+struct Mr {
+    number_of_blades: usize,
+    radius_ft: f64,
+    omega_nominal_rad_per_s: f64,
+    shaft_tilt_forward_deg: f64,
+    swashplate_phase_angle_deg: f64,
+    delta3_deg: f64,
+    tip_loss_factor_cr166309: f64,
+    hub_location_in: HubLocation,
+}
+
+#[derive(serde::Deserialize)]
+struct HubLocation {
+    fs: f64,
+    wl: f64,
+    bl: f64,
+}
+
+/// The UH-60A main rotor with the project's variable-span blade.
+#[derive(Debug, Clone)]
+pub struct MainRotor {
+    config: RotorConfig,
+    geometry: RotorGeometry,
+    blade: MorphingBlade,
+    airfoils: RotorAirfoils,
+    inflow: PittPeters,
+    sin_tilt: f64,
+    cos_tilt: f64,
+}
+
+impl MainRotor {
+    /// The UH-60A main rotor from the shipped data (converted to SI once, here).
+    pub fn uh60a() -> Result<Self, DataError> {
+        let p: ParamsFile =
+            toml::from_str(data::UH60A_GENHEL_PARAMETERS).map_err(|e| DataError::Invalid {
+                file: "uh60a_genhel_parameters.toml",
+                reason: e.to_string(),
+            })?;
+        let mr = p.main_rotor;
+        if mr.number_of_blades != 4 {
+            return Err(DataError::Invalid {
+                file: "uh60a_genhel_parameters.toml",
+                reason: "the rotor state holds exactly 4 blades".into(),
+            });
+        }
+        let geometry = RotorGeometry {
+            hub_fs_in: mr.hub_location_in.fs,
+            hub_bl_in: mr.hub_location_in.bl,
+            hub_wl_in: mr.hub_location_in.wl,
+            shaft_forward_tilt_rad: mr.shaft_tilt_forward_deg * DEG_TO_RAD,
+            omega_nominal_rad_per_s: mr.omega_nominal_rad_per_s,
+            baseline_radius_m: mr.radius_ft * FT_TO_M,
+            number_of_blades: mr.number_of_blades,
+        };
+        let config = RotorConfig {
+            elements_per_blade: DEFAULT_ELEMENTS_PER_BLADE,
+            tip_loss_factor: mr.tip_loss_factor_cr166309,
+            swashplate_phase_rad: mr.swashplate_phase_angle_deg * DEG_TO_RAD,
+            delta3_tan: (mr.delta3_deg * DEG_TO_RAD).tan(),
+            section_model: SectionModel::GenHelTables,
+            geometry: BladeGeometry::Morphing,
+            mass_model: BladeMassModel::Morphing,
+            flap_stops: FlapStops {
+                // Estimates (no UH-60A source): see docs/rotor.md.
+                up_rad: 25.0 * DEG_TO_RAD,
+                down_rad: -10.0 * DEG_TO_RAD,
+                stiffness_per_inertia: (4.0 * mr.omega_nominal_rad_per_s).powi(2),
+                damping_ratio: 0.3,
+            },
+            inflow_dynamics: true,
+        };
+        let blade = MorphingBlade::uh60a()?;
+        let airfoils = RotorAirfoils::genhel()?;
+        Ok(Self::from_parts(config, geometry, blade, airfoils))
+    }
+
+    fn from_parts(
+        config: RotorConfig,
+        geometry: RotorGeometry,
+        blade: MorphingBlade,
+        airfoils: RotorAirfoils,
+    ) -> Self {
+        let (sin_tilt, cos_tilt) = geometry.shaft_forward_tilt_rad.sin_cos();
+        Self {
+            config,
+            geometry,
+            blade,
+            airfoils,
+            inflow: PittPeters,
+            sin_tilt,
+            cos_tilt,
+        }
+    }
+
+    /// The same rotor with other modelling choices.
+    #[must_use]
+    pub fn with_config(&self, config: RotorConfig) -> Self {
+        Self::from_parts(
+            config,
+            self.geometry,
+            self.blade.clone(),
+            self.airfoils.clone(),
+        )
+    }
+
+    #[must_use]
+    pub fn config(&self) -> &RotorConfig {
+        &self.config
+    }
+
+    #[must_use]
+    pub fn geometry(&self) -> RotorGeometry {
+        self.geometry
+    }
+
+    /// The variable-span blade design.
+    #[must_use]
+    pub fn morphing_blade(&self) -> &MorphingBlade {
+        &self.blade
+    }
+
+    #[must_use]
+    pub fn airfoils(&self) -> &RotorAirfoils {
+        &self.airfoils
+    }
+
+    /// Radius range of the morphing blade, m.
+    #[must_use]
+    pub fn radius_range_m(&self) -> (f64, f64) {
+        self.blade.radius_range_m()
+    }
+
+    /// Mass properties of one blade at rotor radius `radius_m` (clamped to the range).
+    #[must_use]
+    pub fn blade_properties(&self, radius_m: f64) -> BladeProperties {
+        match self.config.mass_model {
+            BladeMassModel::Morphing => self.blade.properties(radius_m),
+            BladeMassModel::Uniform { mass_per_m } => {
+                let (r, _) = self.blade.clamp_radius(radius_m);
+                let e = self.blade.hinge_m();
+                let l = r - e;
+                let m = mass_per_m * l;
+                let s = mass_per_m * l * l / 2.0;
+                let i = mass_per_m * l * l * l / 3.0;
+                BladeProperties {
+                    mass_kg: m,
+                    first_moment_kg_m: s,
+                    flap_inertia_kg_m2: i,
+                    polar_inertia_kg_m2: i + 2.0 * e * s + e * e * m,
+                }
+            }
+        }
+    }
+
+    /// Polar inertia of all blades about the shaft, kg m^2 (hub and drive train excluded).
+    #[must_use]
+    pub fn polar_inertia_kg_m2(&self, radius_m: f64) -> f64 {
+        self.geometry.number_of_blades as f64 * self.blade_properties(radius_m).polar_inertia_kg_m2
+    }
+
+    /// Body vector -> shaft axes.
+    #[inline]
+    fn to_shaft(&self, v: &Vec3) -> Vec3 {
+        Vec3::new(
+            self.cos_tilt * v.x + self.sin_tilt * v.z,
+            v.y,
+            -self.sin_tilt * v.x + self.cos_tilt * v.z,
+        )
+    }
+
+    /// Shaft vector -> body axes.
+    #[inline]
+    fn to_body(&self, v: &Vec3) -> Vec3 {
+        Vec3::new(
+            self.cos_tilt * v.x - self.sin_tilt * v.z,
+            v.y,
+            self.sin_tilt * v.x + self.cos_tilt * v.z,
+        )
+    }
+
+    /// Cyclic + collective pitch of a blade at azimuth psi (rad), without twist.
+    #[inline]
+    fn blade_pitch(&self, u: &RotorInputs, psi: f64, beta: f64) -> f64 {
+        let a = psi + self.config.swashplate_phase_rad;
+        u.theta0_rad + u.theta1c_rad * a.cos() + u.theta1s_rad * a.sin()
+            - self.config.delta3_tan * beta
+    }
+
+    /// Per-instant quantities shared by `evaluate` and the disk sampler.
+    pub(crate) fn prepare(&self, u: &RotorInputs) -> Prepared {
+        let (radius_m, radius_clamped) = self.blade.clamp_radius(u.radius_m);
+        let elements = BladeElements::layout(
+            self.config.elements_per_blade,
+            radius_m,
+            self.config.tip_loss_factor,
+            self.config.geometry,
+            &self.blade,
+        );
+        let props = self.blade_properties(radius_m);
+        let mass = BladeMass {
+            mass_kg: props.mass_kg,
+            s_kg_m: props.first_moment_kg_m,
+            i_kg_m2: props.flap_inertia_kg_m2,
+            hinge_m: self.blade.hinge_m(),
+        };
+        // Normalisations need a turning rotor; a stopped rotor is evaluated as barely turning.
+        let omega = u.omega_rad_per_s;
+        let omega_norm = omega.abs().max(1e-3);
+        let hub = HubMotion {
+            omega_h: self.to_shaft(&u.omega_body_rad_per_s),
+            omega_dot_h: self.to_shaft(&u.omega_dot_body_rad_per_s2),
+            specific_force_h: self.to_shaft(&u.hub_specific_force_body_m_per_s2),
+            omega_rotor: omega,
+            omega_rotor_dot: u.omega_dot_rad_per_s2,
+        };
+        let v_hub_h = self.to_shaft(&u.hub_velocity_body_m_per_s);
+        Prepared {
+            radius_m,
+            radius_clamped,
+            elements,
+            mass,
+            hub,
+            v_hub_h,
+            omega_r: omega_norm * radius_m,
+            air: ElementAir {
+                rho_kg_per_m3: u.rho_kg_per_m3,
+                speed_of_sound_m_per_s: u.speed_of_sound_m_per_s,
+            },
+        }
+    }
+
+    /// Loads of one blade element at distance `s` from the hinge, given the blade's velocity
+    /// coefficients (the velocity of a blade point relative to the air is `vb0 + s vb1`).
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn element(
+        &self,
+        pre: &Prepared,
+        f: &BladeFrame,
+        vb0: &Vec3,
+        vb1: &Vec3,
+        theta_b: f64,
+        lambda0: f64,
+        lambda_harmonic: f64,
+        (sb, cb): (f64, f64),
+        i: usize,
+    ) -> ElementResult {
+        let el = &pre.elements;
+        let s = el.s_m[i];
+        let lam = lambda0 + (el.r_m[i] / pre.radius_m) * lambda_harmonic;
+        let v_i = pre.omega_r * lam;
+        // The air moves down through the disk at v_i: relative to it the blade moves up.
+        let v = vb0 + vb1 * s;
+        let u_t = v.dot(&f.e_t);
+        let u_n = v.dot(&f.e_n) + v_i * cb;
+        let u_r = v.dot(&f.e_b) + v_i * sb;
+        let sec = ElementSection {
+            theta_rad: theta_b + el.twist_rad[i],
+            chord_m: el.chord_m[i],
+            dr_m: el.dr_m[i],
+            lift_fraction: el.lift_fraction[i],
+            w_sc1094r8: el.w_sc1094r8[i],
+        };
+        let loads = element_loads(
+            u_t,
+            u_n,
+            u_r,
+            &sec,
+            &pre.air,
+            self.config.section_model,
+            &self.airfoils,
+        );
+        ElementResult {
+            loads,
+            s_m: s,
+            v_i,
+            u_t,
+            cos_beta: cb,
+        }
+    }
+
+    /// Velocity coefficients of blade points relative to the air (without induced velocity):
+    /// v(s) = vb0 + s vb1.
+    #[inline]
+    pub(crate) fn blade_velocity(
+        pre: &Prepared,
+        f: &BladeFrame,
+        beta: f64,
+        beta_dot: f64,
+    ) -> (Vec3, Vec3) {
+        let e = pre.mass.hinge_m;
+        let om = pre.hub.omega_rotor;
+        let w = pre.hub.omega_h;
+        let cb = beta.cos();
+        let vb0 = pre.v_hub_h + w.cross(&(f.e_r * e)) + f.e_t * (om * e);
+        let vb1 = w.cross(&f.e_b) + f.e_t * (om * cb) + f.e_n * beta_dot;
+        (vb0, vb1)
+    }
+
+    /// State derivative and outputs at (state, inputs). Pure; allocates nothing.
+    #[must_use]
+    pub fn evaluate(&self, x: &RotorState, u: &RotorInputs) -> RotorOutput {
+        let pre = self.prepare(u);
+        let e = pre.mass.hinge_m;
+        let n = pre.elements.n;
+        let mut f_total = Vec3::zeros();
+        let mut m_total = Vec3::zeros();
+        let mut f_aero = Vec3::zeros();
+        let mut m_aero = Vec3::zeros();
+        let mut p_ind = 0.0;
+        let mut p_prof = 0.0;
+        let mut thrust_moment_s = 0.0;
+        let mut thrust_moment_c = 0.0;
+        let mut stop_hit = false;
+        let mut dx = RotorState {
+            psi: u.omega_rad_per_s,
+            ..RotorState::default()
+        };
+        for k in 0..4 {
+            let psi = x.psi + k as f64 * FRAC_PI_2;
+            let beta = x.beta[k];
+            let beta_dot = x.beta_dot[k];
+            let f = BladeFrame::new(psi, beta);
+            let (vb0, vb1) = Self::blade_velocity(&pre, &f, beta, beta_dot);
+            let theta_b = self.blade_pitch(u, psi, beta);
+            let (sp, cp) = psi.sin_cos();
+            let sc_beta = beta.sin_cos();
+            let lam_h = x.lambda[1] * sp + x.lambda[2] * cp;
+            let mut fb = Vec3::zeros();
+            let mut mb = Vec3::zeros();
+            let mut hinge_moment = 0.0;
+            for i in 0..n {
+                let r = self.element(
+                    &pre,
+                    &f,
+                    &vb0,
+                    &vb1,
+                    theta_b,
+                    x.lambda[0],
+                    lam_h,
+                    sc_beta,
+                    i,
+                );
+                let l = &r.loads;
+                let fv = f.e_n * l.f_normal_n - f.e_t * l.f_drag_n + f.e_b * l.f_radial_n;
+                let pos = f.e_r * e + f.e_b * r.s_m;
+                fb += fv;
+                mb += pos.cross(&fv);
+                hinge_moment += r.s_m * l.f_normal_n;
+                p_ind += l.lift_normal_n * r.v_i * r.cos_beta;
+                p_prof += l.profile_drag_n * r.u_t;
+                // Disk loading harmonics: upward force times its in-plane arm.
+                let up = -fv.z;
+                let arm = e + r.s_m * r.cos_beta;
+                thrust_moment_s += up * arm * sp;
+                thrust_moment_c += up * arm * cp;
+            }
+            let acc = blade_acceleration(&f, beta, beta_dot, e, &pre.hub);
+            let (m_stop, hit) = self
+                .config
+                .flap_stops
+                .moment_nm(beta, beta_dot, pre.mass.i_kg_m2);
+            stop_hit |= hit;
+            let beta_ddot = flap_acceleration(&f, &acc, &pre.mass, hinge_moment + m_stop);
+            let (fi, mi) = inertial_hub_loads(&f, &acc, &pre.mass, beta_ddot);
+            f_aero += fb;
+            m_aero += mb;
+            f_total += fb + fi;
+            m_total += mb + mi;
+            dx.beta[k] = beta_dot;
+            dx.beta_dot[k] = beta_ddot;
+        }
+
+        // Inflow.
+        let r = pre.radius_m;
+        let omega = u.omega_rad_per_s.abs().max(1e-3);
+        let norm = u.rho_kg_per_m3 * std::f64::consts::PI * r * r * pre.omega_r * pre.omega_r;
+        let thrust_n = -f_aero.z;
+        let forcing = InflowForcing {
+            ct: thrust_n / norm,
+            c1s: thrust_moment_s / (norm * r),
+            c1c: thrust_moment_c / (norm * r),
+        };
+        let flow = DiskFlow {
+            mu_x: pre.v_hub_h.x / pre.omega_r,
+            mu_y: pre.v_hub_h.y / pre.omega_r,
+            mu_z: pre.v_hub_h.z / pre.omega_r,
+        };
+        let scale_rate = u.omega_dot_rad_per_s2 / omega + u.radius_dot_m_per_s / r;
+        let rates = self
+            .inflow
+            .rates(&x.lambda, &forcing, &flow, omega, scale_rate);
+        if self.config.inflow_dynamics {
+            dx.lambda = rates.lambda_dot;
+        }
+
+        // Multi-blade coordinates.
+        let om = u.omega_rad_per_s;
+        let mut mbc = [0.0; 8];
+        for k in 0..4 {
+            let psi = x.psi + k as f64 * FRAC_PI_2;
+            let (sp, cp) = psi.sin_cos();
+            let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+            let (b, bd) = (x.beta[k], x.beta_dot[k]);
+            mbc[0] += b / 4.0;
+            mbc[1] += b * sp / 2.0;
+            mbc[2] += b * cp / 2.0;
+            mbc[3] += sign * b / 4.0;
+            mbc[4] += bd / 4.0;
+            mbc[5] += (bd * sp + b * om * cp) / 2.0;
+            mbc[6] += (bd * cp - b * om * sp) / 2.0;
+            mbc[7] += sign * bd / 4.0;
+        }
+
+        let torque_nm = m_aero.z;
+        let power_total_w = torque_nm * om;
+        RotorOutput {
+            state_dot: dx,
+            hub_loads_body: Loads {
+                force_n: self.to_body(&f_total),
+                moment_nm: self.to_body(&m_total),
+            },
+            thrust_n,
+            torque_nm,
+            power_induced_w: p_ind,
+            power_profile_w: p_prof,
+            power_total_w,
+            beta0_rad: mbc[0],
+            beta1s_rad: mbc[1],
+            beta1c_rad: mbc[2],
+            betad_rad: mbc[3],
+            beta0_dot: mbc[4],
+            beta1s_dot: mbc[5],
+            beta1c_dot: mbc[6],
+            betad_dot: mbc[7],
+            wake_skew_rad: rates.wake_skew_rad,
+            induced_velocity_m_per_s: x.lambda[0] * pre.omega_r,
+            ct: forcing.ct,
+            c1s: forcing.c1s,
+            c1c: forcing.c1c,
+            power_remainder_w: power_total_w - p_ind - p_prof,
+            radius_clamped: pre.radius_clamped,
+            radius_used_m: pre.radius_m,
+            flap_stop_hit: stop_hit,
+        }
+    }
+}
+
+/// Wrap an azimuth into [0, 2 pi).
+#[inline]
+#[must_use]
+pub fn wrap_azimuth(psi: f64) -> f64 {
+    let w = psi.rem_euclid(TAU);
+    if w >= TAU {
+        0.0
+    } else {
+        w
+    }
+}
+
+/// Per-instant data of an evaluation.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Prepared {
+    pub radius_m: f64,
+    pub radius_clamped: bool,
+    pub elements: BladeElements,
+    pub mass: BladeMass,
+    pub hub: HubMotion,
+    pub v_hub_h: Vec3,
+    pub omega_r: f64,
+    pub air: ElementAir,
+}
+
+/// One element's loads with the kinematics the caller needs.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct ElementResult {
+    pub loads: super::element::ElementLoads,
+    pub s_m: f64,
+    pub v_i: f64,
+    pub u_t: f64,
+    pub cos_beta: f64,
+}
