@@ -147,6 +147,7 @@ struct ParamsMainRotor {
 
 #[derive(serde::Deserialize)]
 struct AirfoilLayout {
+    #[serde(rename = "r_over_R")]
     r_over_r: Vec<f64>,
     section: Vec<String>,
 }

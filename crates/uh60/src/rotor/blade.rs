@@ -42,6 +42,7 @@ impl BladeElements {
     #[must_use]
     pub fn layout(
         n: usize,
+        hinge_m: f64,
         radius_m: f64,
         tip_loss_factor: f64,
         geometry: BladeGeometry,
@@ -59,7 +60,7 @@ impl BladeElements {
             lift_fraction: [0.0; MAX_ELEMENTS],
         };
         let r0 = blade.root_cutout_m();
-        let e = blade.hinge_m();
+        let e = hinge_m;
         let area_step = (radius_m * radius_m - r0 * r0) / n as f64;
         let r_lift = tip_loss_factor * radius_m;
         let mut inner = r0;

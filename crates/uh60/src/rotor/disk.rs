@@ -48,7 +48,7 @@ impl MainRotor {
         let blade = self.morphing_blade();
         let r0 = blade.root_cutout_m();
         let radius = pre.radius_m;
-        let e = blade.hinge_m();
+        let e = self.hinge_m();
         let b_r = self.config().tip_loss_factor * radius;
         let el = &mut pre.elements;
         el.n = n_r;

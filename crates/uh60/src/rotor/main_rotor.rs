@@ -68,6 +68,9 @@ pub struct RotorConfig {
     pub flap_stops: FlapStops,
     /// Integrate the Pitt-Peters states (false: lambda_dot = 0, inflow frozen at the state).
     pub inflow_dynamics: bool,
+    /// Flap hinge offset other than the data's 1.25 ft (closed-form checks with
+    /// [`BladeMassModel::Uniform`]; the morphing blade's integrals are about the data's hinge).
+    pub hinge_offset_override_m: Option<f64>,
 }
 
 /// Default elements per blade (convergence study, `docs/rotor.md`).
@@ -149,6 +152,7 @@ impl MainRotor {
                 damping_ratio: 0.3,
             },
             inflow_dynamics: true,
+            hinge_offset_override_m: None,
         };
         let blade = MorphingBlade::uh60a()?;
         let airfoils = RotorAirfoils::genhel()?;
@@ -211,6 +215,14 @@ impl MainRotor {
         self.blade.radius_range_m()
     }
 
+    /// Flap hinge offset in use, m.
+    #[must_use]
+    pub fn hinge_m(&self) -> f64 {
+        self.config
+            .hinge_offset_override_m
+            .unwrap_or_else(|| self.blade.hinge_m())
+    }
+
     /// Mass properties of one blade at rotor radius `radius_m` (clamped to the range).
     #[must_use]
     pub fn blade_properties(&self, radius_m: f64) -> BladeProperties {
@@ -218,7 +230,7 @@ impl MainRotor {
             BladeMassModel::Morphing => self.blade.properties(radius_m),
             BladeMassModel::Uniform { mass_per_m } => {
                 let (r, _) = self.blade.clamp_radius(radius_m);
-                let e = self.blade.hinge_m();
+                let e = self.hinge_m();
                 let l = r - e;
                 let m = mass_per_m * l;
                 let s = mass_per_m * l * l / 2.0;
@@ -272,6 +284,7 @@ impl MainRotor {
         let (radius_m, radius_clamped) = self.blade.clamp_radius(u.radius_m);
         let elements = BladeElements::layout(
             self.config.elements_per_blade,
+            self.hinge_m(),
             radius_m,
             self.config.tip_loss_factor,
             self.config.geometry,
@@ -282,7 +295,7 @@ impl MainRotor {
             mass_kg: props.mass_kg,
             s_kg_m: props.first_moment_kg_m,
             i_kg_m2: props.flap_inertia_kg_m2,
-            hinge_m: self.blade.hinge_m(),
+            hinge_m: self.hinge_m(),
         };
         // Normalisations need a turning rotor; a stopped rotor is evaluated as barely turning.
         let omega = u.omega_rad_per_s;
