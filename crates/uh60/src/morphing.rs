@@ -458,6 +458,20 @@ impl MorphingBlade {
         }
     }
 
+    /// Mean chord over the span [a, b] (m): exact across the fixed / sliding junction, so that
+    /// an element straddling it carries the right area.
+    #[must_use]
+    pub fn mean_chord_m(&self, a: f64, b: f64) -> f64 {
+        let j = self.junction_m;
+        if b <= j {
+            self.chord_fixed_m
+        } else if a >= j {
+            self.chord_sliding_m
+        } else {
+            (self.chord_fixed_m * (j - a) + self.chord_sliding_m * (b - j)) / (b - a)
+        }
+    }
+
     /// Mass properties of one morphing blade at rotor radius `radius_m` (clamped inside).
     #[must_use]
     pub fn properties(&self, radius_m: f64) -> BladeProperties {

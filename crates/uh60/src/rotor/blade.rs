@@ -75,7 +75,7 @@ impl BladeElements {
             match geometry {
                 BladeGeometry::Morphing => {
                     let sec = blade.section(rc, radius_m);
-                    el.chord_m[i] = sec.chord_m;
+                    el.chord_m[i] = blade.mean_chord_m(inner, outer);
                     el.twist_rad[i] = sec.twist_rad;
                     el.w_sc1094r8[i] = sec.w_sc1094r8;
                 }

@@ -101,7 +101,7 @@ impl MainRotor {
                 samples.push(DiskSample {
                     psi_rad: psi,
                     r_over_r: pre.elements.r_m[i] / radius,
-                    inflow_angle_rad: r.loads.inflow_angle_rad,
+                    inflow_angle_rad: r.loads.inflow_angle_rad(),
                     alpha_rad: r.loads.alpha_rad,
                     induced_drag_n_per_m: r.loads.lift_drag_n,
                     profile_drag_n_per_m: r.loads.profile_drag_n,

@@ -52,11 +52,20 @@ pub struct ElementLoads {
     /// Drag part of `f_drag_n` (N): the profile drag of the element.
     pub profile_drag_n: f64,
     pub alpha_rad: f64,
-    /// Inflow angle atan2(U_P, U_T), rad (positive for air flowing down through the disk).
-    pub inflow_angle_rad: f64,
+    /// In-plane and normal velocity of the element relative to the air (see the module doc).
+    pub u_t: f64,
+    pub u_n: f64,
     pub cl: f64,
     pub cd: f64,
     pub mach: f64,
+}
+
+impl ElementLoads {
+    /// Inflow angle atan2(U_P, U_T), rad (positive for air flowing down through the disk).
+    #[must_use]
+    pub fn inflow_angle_rad(&self) -> f64 {
+        self.u_n.atan2(self.u_t)
+    }
 }
 
 /// Smallest |cos gamma| used (GenHel divides the lift by it; pure radial flow would divide by 0).
@@ -115,7 +124,8 @@ pub fn element_loads(
         lift_drag_n: lift_drag,
         profile_drag_n: profile_drag,
         alpha_rad: alpha_y_deg.to_radians(),
-        inflow_angle_rad: u_n.atan2(u_t),
+        u_t,
+        u_n,
         cl,
         cd,
         mach,

@@ -74,7 +74,7 @@ pub struct RotorConfig {
 }
 
 /// Default elements per blade (convergence study, `docs/rotor.md`).
-pub const DEFAULT_ELEMENTS_PER_BLADE: usize = 15;
+pub const DEFAULT_ELEMENTS_PER_BLADE: usize = 20;
 
 #[derive(serde::Deserialize)]
 struct ParamsFile {
