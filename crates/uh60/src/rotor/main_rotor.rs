@@ -5,9 +5,10 @@
 //!   shaft, and the thrust, lean forward); x forward, y right, z down along the shaft;
 //! - psi_b from the tail boom, counter-clockwise seen from above: the advancing blade is on the
 //!   right at psi_b = 90 deg;
-//! - blade pitch `theta = theta0 + twist(r) + theta1c cos(psi_b + d_sp) + theta1s sin(psi_b + d_sp)
-//!   - tan(delta3) beta` with the swashplate phase d_sp (GenHel DELSP = -9.7 deg; 0 gives the
-//!   contract's formula exactly); delta3 = 0 on the UH-60A main rotor;
+//! - blade pitch
+//!   `theta = theta0 + twist(r) + theta1c cos(psi_b + d_sp) + theta1s sin(psi_b + d_sp) - tan(delta3) beta`
+//!   with the swashplate phase d_sp (GenHel DELSP = -9.7 deg; 0 gives the contract's formula
+//!   exactly); delta3 = 0 on the UH-60A main rotor;
 //! - flap beta positive up; multi-blade coordinates
 //!   `beta0 = sum beta_k / 4`, `beta1c = sum beta_k cos psi_k / 2`, `beta1s = sum beta_k sin psi_k / 2`,
 //!   `betad = sum (-1)^k beta_k / 4`; beta1c > 0 is the disk tilted forward (low at the nose,
