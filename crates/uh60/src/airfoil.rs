@@ -68,10 +68,10 @@ fn invalid(file: &'static str, reason: impl Into<String>) -> DataError {
     }
 }
 
-/// Index and fraction of `x` on a uniform grid (clamped to the grid).
+/// Index and fraction of `x` on a uniform grid of spacing 1 / `inv_step` (clamped to the grid).
 #[inline]
-fn grid_position(x: f64, x_min: f64, step: f64, n: usize) -> (usize, f64) {
-    let s = ((x - x_min) / step).clamp(0.0, (n - 1) as f64);
+fn grid_position(x: f64, x_min: f64, inv_step: f64, n: usize) -> (usize, f64) {
+    let s = ((x - x_min) * inv_step).clamp(0.0, (n - 1) as f64);
     // s is finite and in [0, n-1]; the last cell is used for s = n-1.
     let i = (s as usize).min(n - 2);
     (i, s - i as f64)
@@ -167,14 +167,23 @@ impl Airfoil {
     }
 
     #[inline]
+    fn mach_position(mach: f64) -> (usize, f64) {
+        grid_position(mach, 0.0, 1.0 / MACH_STEP, MACH_N_MACH)
+    }
+
+    #[inline]
     fn bilinear(table: &[f64], alpha_deg: f64, mach: f64) -> f64 {
+        Self::bilinear_at(table, alpha_deg, Self::mach_position(mach))
+    }
+
+    #[inline]
+    fn bilinear_at(table: &[f64], alpha_deg: f64, (im, fm): (usize, f64)) -> f64 {
         let (ia, fa) = grid_position(
             alpha_deg,
             MACH_ALPHA_MIN_DEG,
-            MACH_ALPHA_STEP_DEG,
+            1.0 / MACH_ALPHA_STEP_DEG,
             MACH_N_ALPHA,
         );
-        let (im, fm) = grid_position(mach, 0.0, MACH_STEP, MACH_N_MACH);
         let k0 = im * MACH_N_ALPHA + ia;
         let k1 = k0 + MACH_N_ALPHA;
         let lo = table[k0] + fa * (table[k0 + 1] - table[k0]);
@@ -187,7 +196,7 @@ impl Airfoil {
         let (i, f) = grid_position(
             alpha_deg,
             FULL_ALPHA_MIN_DEG,
-            FULL_ALPHA_STEP_DEG,
+            1.0 / FULL_ALPHA_STEP_DEG,
             FULL_N_ALPHA,
         );
         table[i] + f * (table[i + 1] - table[i])
@@ -228,13 +237,14 @@ impl Airfoil {
         map: &YawedFlowMap,
     ) -> SectionCoefficients {
         let alpha_t = map.transformed_alpha_deg(alpha_y_deg, cos_gamma);
+        let m = Self::mach_position(mach);
         let cl = if alpha_t.abs() <= map.switch_deg {
-            self.cl_mach_table(alpha_t, mach)
+            Self::bilinear_at(&self.cl_mach, alpha_t, m)
         } else {
             self.cl_full_table(alpha_t)
         };
         let cd = if alpha_y_deg.abs() <= map.switch_deg {
-            self.cd_mach_table(alpha_y_deg, mach)
+            Self::bilinear_at(&self.cd_mach, alpha_y_deg, m)
         } else {
             self.cd_full_table(alpha_y_deg)
         };
@@ -324,7 +334,14 @@ impl YawedFlowMap {
 #[inline]
 #[must_use]
 pub fn yawed_flow_alpha_deg(u_t: f64, u_up: f64, theta_rad: f64, cos_gamma: f64) -> f64 {
-    let tt = theta_rad.tan();
+    yawed_flow_alpha_deg_from_tan(u_t, u_up, theta_rad.tan(), cos_gamma)
+}
+
+/// [`yawed_flow_alpha_deg`] with tan(theta) given (the rotor forms it from per-blade and
+/// per-element parts).
+#[inline]
+#[must_use]
+pub fn yawed_flow_alpha_deg_from_tan(u_t: f64, u_up: f64, tt: f64, cos_gamma: f64) -> f64 {
     ((u_t * tt + u_up) * cos_gamma)
         .atan2(u_t - u_up * tt * cos_gamma * cos_gamma)
         .to_degrees()

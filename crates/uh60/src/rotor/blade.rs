@@ -32,6 +32,8 @@ pub struct BladeElements {
     pub dr_m: [f64; MAX_ELEMENTS],
     pub chord_m: [f64; MAX_ELEMENTS],
     pub twist_rad: [f64; MAX_ELEMENTS],
+    /// tan(twist), so that tan(theta_b + twist) needs no tan per element.
+    pub tan_twist: [f64; MAX_ELEMENTS],
     pub w_sc1094r8: [f64; MAX_ELEMENTS],
     /// Share of the element's span inboard of the tip-loss radius B R.
     pub lift_fraction: [f64; MAX_ELEMENTS],
@@ -56,6 +58,7 @@ impl BladeElements {
             dr_m: [0.0; MAX_ELEMENTS],
             chord_m: [0.0; MAX_ELEMENTS],
             twist_rad: [0.0; MAX_ELEMENTS],
+            tan_twist: [0.0; MAX_ELEMENTS],
             w_sc1094r8: [0.0; MAX_ELEMENTS],
             lift_fraction: [0.0; MAX_ELEMENTS],
         };
@@ -77,6 +80,7 @@ impl BladeElements {
                     let sec = blade.section(rc, radius_m);
                     el.chord_m[i] = blade.mean_chord_m(inner, outer);
                     el.twist_rad[i] = sec.twist_rad;
+                    el.tan_twist[i] = sec.twist_rad.tan();
                     el.w_sc1094r8[i] = sec.w_sc1094r8;
                 }
                 BladeGeometry::Uniform { chord_m } => {

@@ -63,11 +63,13 @@ impl MainRotor {
                     let s = blade.section(r, radius);
                     el.chord_m[i] = s.chord_m;
                     el.twist_rad[i] = s.twist_rad;
+                    el.tan_twist[i] = s.twist_rad.tan();
                     el.w_sc1094r8[i] = s.w_sc1094r8;
                 }
                 BladeGeometry::Uniform { chord_m } => {
                     el.chord_m[i] = chord_m;
                     el.twist_rad[i] = 0.0;
+                    el.tan_twist[i] = 0.0;
                     el.w_sc1094r8[i] = 0.0;
                 }
             }
@@ -92,7 +94,7 @@ impl MainRotor {
                     &f,
                     &vb0,
                     &vb1,
-                    theta_b,
+                    theta_b.tan(),
                     x.lambda[0],
                     lam_h,
                     beta.sin_cos(),

@@ -7,7 +7,7 @@
 //! section sees `alpha_y` from U_T, U_P and the sweep angle gamma, the forces scale with the total
 //! velocity, and the lift is divided by cos(gamma).
 
-use crate::airfoil::{yawed_flow_alpha_deg, RotorAirfoils};
+use crate::airfoil::{yawed_flow_alpha_deg_from_tan, RotorAirfoils};
 
 /// How the section coefficients are obtained.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -21,7 +21,8 @@ pub enum SectionModel {
 /// Section data of one element at one instant.
 #[derive(Debug, Clone, Copy)]
 pub struct ElementSection {
-    pub theta_rad: f64,
+    /// tan of the section pitch (collective + cyclic + twist).
+    pub tan_theta: f64,
     pub chord_m: f64,
     pub dr_m: f64,
     /// Share of the element's span that produces lift (tip loss), 0..1.
@@ -92,7 +93,7 @@ pub fn element_loads(
     } else {
         1.0
     };
-    let alpha_y_deg = yawed_flow_alpha_deg(u_t, u_p, sec.theta_rad, cos_gamma);
+    let alpha_y_deg = yawed_flow_alpha_deg_from_tan(u_t, u_p, sec.tan_theta, cos_gamma);
     let v_section = (u_t * u_t + u_n * u_n).sqrt();
     let mach = v_section / air.speed_of_sound_m_per_s;
     let (cl, cd) = match model {

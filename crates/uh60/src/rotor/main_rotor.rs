@@ -334,7 +334,7 @@ impl MainRotor {
         f: &BladeFrame,
         vb0: &Vec3,
         vb1: &Vec3,
-        theta_b: f64,
+        tan_theta_b: f64,
         lambda0: f64,
         lambda_harmonic: f64,
         (sb, cb): (f64, f64),
@@ -350,7 +350,8 @@ impl MainRotor {
         let u_n = v.dot(&f.e_n) + v_i * cb;
         let u_r = v.dot(&f.e_b) + v_i * sb;
         let sec = ElementSection {
-            theta_rad: theta_b + el.twist_rad[i],
+            // tan(theta_b + twist) by the addition theorem.
+            tan_theta: (tan_theta_b + el.tan_twist[i]) / (1.0 - tan_theta_b * el.tan_twist[i]),
             chord_m: el.chord_m[i],
             dr_m: el.dr_m[i],
             lift_fraction: el.lift_fraction[i],
@@ -417,7 +418,7 @@ impl MainRotor {
             let beta_dot = x.beta_dot[k];
             let f = BladeFrame::new(psi, beta);
             let (vb0, vb1) = Self::blade_velocity(&pre, &f, beta, beta_dot);
-            let theta_b = self.blade_pitch(u, psi, beta);
+            let tan_theta_b = self.blade_pitch(u, psi, beta).tan();
             let (sp, cp) = psi.sin_cos();
             let sc_beta = beta.sin_cos();
             let lam_h = x.lambda[1] * sp + x.lambda[2] * cp;
@@ -430,7 +431,7 @@ impl MainRotor {
                     &f,
                     &vb0,
                     &vb1,
-                    theta_b,
+                    tan_theta_b,
                     x.lambda[0],
                     lam_h,
                     sc_beta,
