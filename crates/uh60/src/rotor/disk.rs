@@ -5,8 +5,6 @@
 //! (coning and first harmonics; the differential mode has no meaning between the blades), the
 //! inflow from the Pitt-Peters states. Not a hot path: it allocates its result.
 
-use std::f64::consts::FRAC_PI_2;
-
 use super::blade::MAX_ELEMENTS;
 use super::flap::BladeFrame;
 use super::main_rotor::MainRotor;
@@ -112,7 +110,6 @@ impl MainRotor {
                 });
             }
         }
-        let _ = FRAC_PI_2;
         samples
     }
 }
