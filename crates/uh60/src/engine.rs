@@ -4,7 +4,8 @@
 //! - Fuel metering: `tau_f dchi_f/dt = chi_cmd(throttle) - chi_f`, `chi_cmd` linear in throttle
 //!   between the HMU limits (65..785 lb/h per engine, TM-100991 Table C.1), `tau_f` = metering-valve
 //!   lag + transport delay (0.030 + 0.015 s, Table C.1).
-//! - Engine (gas-generator) lag: `tau_e(chi_f) dQ_e/dt = K3 (chi_f - chi_0) / Omega - Q_e`. The
+//! - Engine (gas-generator) lag: `tau_e(chi_f) dQ_e/dt = K3 (chi_f - chi_0) / Omega - Q_e`,
+//!   `tau_e = tau_0 + tau_1 / chi_f` (the NG time constant falls with power roughly as 1/fuel flow). The
 //!   steady engine delivers a power `K3 (chi_f - chi_0)` (a free power turbine: at a given gas state
 //!   the delivered power is nearly independent of its speed near the design point), and its time
 //!   constant is the NG-mode time constant of TM-100991, which falls with power.
@@ -12,7 +13,7 @@
 //!   `I = I_blades(R) + I_drive` following the span (so a span change at constant angular momentum
 //!   changes Omega: `I dOmega/dt = sum Q - (dI/dR) R_dot Omega`).
 //!
-//! K3, chi_0 and `tau_e(chi) = tau_0 + tau_1 chi` are fitted (least squares) at construction to the
+//! K3, chi_0, tau_0 and tau_1 are fitted (least squares) at construction to the
 //! three GenHel + T700 trims of NASA TM-100991 (Table B.1: power and fuel flow; Figs. B1/B3/B5: NG
 //! time constants); the fit and its residuals are in `docs/engine_fit.md`. Q_e is the torque of
 //! both engines referred to the main-rotor shaft. The RPM governor is not here: the throttle is an
@@ -95,15 +96,16 @@ pub struct Engine {
     pub k3_w_per_kg_per_s: f64,
     /// Fuel flow at zero power (both engines), kg/s.
     pub chi0_kg_per_s: f64,
-    /// Engine lag `tau_e = tau0 + tau1 chi_f` (chi_f both engines, kg/s), s.
+    /// Engine lag `tau_e = tau0 + tau1 / chi_f` (chi_f both engines, kg/s), s and s kg/s.
     pub tau_e0_s: f64,
-    pub tau_e1_s_per_kg_per_s: f64,
+    pub tau_e1_s_kg_per_s: f64,
     /// Fuel metering lag, s.
     pub tau_f_s: f64,
     /// Fuel flow at 0 % and 100 % throttle (both engines), kg/s.
     pub fuel_min_kg_per_s: f64,
     pub fuel_max_kg_per_s: f64,
-    /// Power fit and NG time-constant fit (per engine, lb/h -> hp and lb/h -> s), for reporting.
+    /// Power fit (hp vs lb/h per engine) and NG time-constant fit (s vs h/lb, the reciprocal of
+    /// the fuel flow per engine), for reporting.
     pub power_fit_hp: LineFit,
     pub tau_fit_s: LineFit,
 }
@@ -123,7 +125,8 @@ impl Engine {
         let hp = &f.trim_conditions_table_b1.horsepower_per_engine;
         let tau = &f.linear_2dof.ng_time_constant_s;
         let power_fit_hp = fit_line(wf, hp).ok_or_else(|| bad("power vs fuel flow fit".into()))?;
-        let tau_fit_s = fit_line(wf, tau).ok_or_else(|| bad("time constant fit".into()))?;
+        let inv_wf: Vec<f64> = wf.iter().map(|w| 1.0 / w).collect();
+        let tau_fit_s = fit_line(&inv_wf, tau).ok_or_else(|| bad("time constant fit".into()))?;
         let n = 2.0;
         // P = a + b wf per engine (hp, lb/h) -> P_total = K3 (chi - chi0), chi total in kg/s.
         let k3 = power_fit_hp.b * HP_TO_W / LB_PER_H_TO_KG_PER_S;
@@ -134,7 +137,8 @@ impl Engine {
             k3_w_per_kg_per_s: k3,
             chi0_kg_per_s: n * chi0_per_engine_lb_h * LB_PER_H_TO_KG_PER_S,
             tau_e0_s: tau_fit_s.a,
-            tau_e1_s_per_kg_per_s: tau_fit_s.b / (n * LB_PER_H_TO_KG_PER_S),
+            // 1 / wf_per_engine = n LB_PER_H_TO_KG_PER_S / chi_total.
+            tau_e1_s_kg_per_s: tau_fit_s.b * n * LB_PER_H_TO_KG_PER_S,
             tau_f_s: c.metering_valve_lag_s + c.fuel_transport_delay_s,
             fuel_min_kg_per_s: n * c.fuel_flow_limits_lb_per_h[0] * LB_PER_H_TO_KG_PER_S,
             fuel_max_kg_per_s: n * c.fuel_flow_limits_lb_per_h[1] * LB_PER_H_TO_KG_PER_S,
@@ -167,7 +171,8 @@ impl Engine {
     /// Engine lag at a fuel flow (kg/s, both engines), s; kept above the fuel-metering lag.
     #[must_use]
     pub fn tau_e_s(&self, fuel_flow_kg_per_s: f64) -> f64 {
-        (self.tau_e0_s + self.tau_e1_s_per_kg_per_s * fuel_flow_kg_per_s).max(self.tau_f_s)
+        let chi = fuel_flow_kg_per_s.max(self.fuel_min_kg_per_s);
+        (self.tau_e0_s + self.tau_e1_s_kg_per_s / chi).max(self.tau_f_s)
     }
 
     /// Steady state at rotor speed `omega` and shaft power `power_w` (fuel flow and torque).
