@@ -214,7 +214,7 @@ impl TailRotor {
         let n = g * (mu_z * bt31 + theta_a * bt32 + self.twist_rad * bt33);
         let c = g * bt31;
         // Solve h(x) = 2 d x sqrt(mu^2 + (mu_z - x)^2) + c x - n = 0 for x = lambda_i.
-        let mut x = (n.abs() / (2.0 * d)).sqrt().copysign(n).max(-0.2).min(0.2);
+        let mut x = (n.abs() / (2.0 * d)).sqrt().copysign(n).clamp(-0.2, 0.2);
         for _ in 0..INFLOW_ITERATIONS {
             let lam = mu_z - x;
             let vp = (mu2 + lam * lam).sqrt().max(1e-9);

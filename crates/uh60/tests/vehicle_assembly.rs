@@ -1,0 +1,263 @@
+//! Vehicle assembly with a momentum-theory test double of the main rotor (a test double only:
+//! the shipped model is the blade-element rotor of `uh60::rotor`).
+
+use uh60::loads::Loads;
+use uh60::rotor::{RotorInputs, RotorOutput, RotorState};
+use uh60::units::{DEG_TO_RAD, FT_TO_M, G0_M_PER_S2};
+use uh60::vehicle::{
+    AccelEstimate, Components, Controls, Environment, RotorLayout, RotorModel, Vehicle,
+    VehicleConfig, VehicleState,
+};
+use uh60::Vec3;
+
+/// Uniform-inflow rotor: C_T = (a sigma / 2)(theta_0 / 3 + theta_tw / 4 + lambda / 2), thrust
+/// along the shaft (3 deg forward tilt), Pitt-Peters-like lag of lambda0 towards momentum theory.
+struct MomentumRotor;
+
+const SIGMA: f64 = 0.0821;
+const A: f64 = 5.73;
+const TWIST: f64 = -18.0 * DEG_TO_RAD;
+const TILT: f64 = 3.0 * DEG_TO_RAD;
+
+impl RotorModel for MomentumRotor {
+    fn layout(&self) -> RotorLayout {
+        RotorLayout {
+            hub_fs_in: 341.25,
+            hub_bl_in: 0.0,
+            hub_wl_in: 315.0,
+            omega_nominal_rad_per_s: 27.0,
+            baseline_radius_m: 26.83 * FT_TO_M,
+            radius_min_m: 22.8 * FT_TO_M,
+            radius_max_m: 31.5 * FT_TO_M,
+            number_of_blades: 4,
+            flap_stop_rad: 20.0 * DEG_TO_RAD,
+        }
+    }
+    fn evaluate(&self, x: &RotorState, u: &RotorInputs) -> RotorOutput {
+        let r = u.radius_m;
+        let omega = u.omega_rad_per_s;
+        let tip = omega * r;
+        let shaft_z = Vec3::new(-TILT.sin(), 0.0, TILT.cos()); // shaft down axis in body
+        let v = u.hub_velocity_body_m_per_s;
+        let mu_z = v.dot(&shaft_z) / tip;
+        let mu = (v - shaft_z * v.dot(&shaft_z)).norm() / tip;
+        let lam = mu_z - x.lambda[0];
+        let ct = A * SIGMA / 2.0 * (u.theta0_rad / 3.0 + TWIST / 4.0 + lam / 2.0);
+        let area = std::f64::consts::PI * r * r;
+        let thrust = ct * u.rho_kg_per_m3 * area * tip * tip;
+        let vt = (mu * mu + lam * lam).sqrt();
+        let lambda0_dot = omega * 1.8408 * (ct - 2.0 * x.lambda[0] * vt);
+        let p_ind = thrust * x.lambda[0] * tip;
+        let p_prof = SIGMA * 0.01 / 8.0 * u.rho_kg_per_m3 * area * tip.powi(3);
+        let mut out = RotorOutput::default();
+        out.state_dot.psi = omega;
+        out.state_dot.lambda[0] = lambda0_dot;
+        out.hub_loads_body = Loads {
+            force_n: -shaft_z * thrust,
+            moment_nm: Vec3::zeros(),
+        };
+        out.thrust_n = thrust;
+        out.power_induced_w = p_ind;
+        out.power_profile_w = p_prof;
+        out.power_total_w = p_ind + p_prof;
+        out.torque_nm = out.power_total_w / omega;
+        out.ct = ct;
+        out.wake_skew_rad = mu.atan2(x.lambda[0] - mu_z);
+        out.induced_velocity_m_per_s = x.lambda[0] * tip;
+        out
+    }
+    fn polar_inertia_kg_m2(&self, radius_m: f64) -> f64 {
+        // Four blades of 116.5 kg, uniform, scaled with R^2.
+        4.0 * 116.5 * radius_m * radius_m / 3.0
+    }
+    fn blade_mass_kg(&self, _radius_m: f64) -> f64 {
+        0.0
+    }
+}
+
+fn vehicle(components: Components) -> Vehicle<MomentumRotor> {
+    let mut cfg = VehicleConfig::study();
+    cfg.components = components;
+    Vehicle::with_rotor(&cfg, MomentumRotor).unwrap()
+}
+
+fn hover_state(lambda0: f64) -> VehicleState {
+    let mut x = VehicleState::default();
+    x.engine.omega_rad_per_s = 27.0;
+    x.rotor.lambda[0] = lambda0;
+    x
+}
+
+fn controls(coll: f64) -> Controls {
+    Controls {
+        lateral_pct: 50.0,
+        longitudinal_pct: 50.0,
+        collective_pct: coll,
+        pedal_pct: 50.0,
+        throttle_pct: 50.0,
+        radius_m: 26.83 * FT_TO_M,
+        radius_dot_m_per_s: 0.0,
+    }
+}
+
+#[test]
+fn free_fall_with_all_loads_off() {
+    let v = vehicle(Components {
+        main_rotor: false,
+        tail_rotor: false,
+        fuselage: false,
+        empennage: false,
+        engine: false,
+    });
+    let mut x = hover_state(0.0);
+    let env = Environment::sea_level();
+    let u = controls(50.0);
+    let mut acc = AccelEstimate::steady(&x.body);
+    let dt = 0.01;
+    for _ in 0..100 {
+        v.step(&mut x, &u, &env, &mut acc, dt);
+    }
+    // RK4 is exact for constant acceleration: w = g t, down = g t^2 / 2 (rounding only).
+    assert!((x.body.w - G0_M_PER_S2).abs() < 1e-9, "w {}", x.body.w);
+    assert!((x.body.down_m - 0.5 * G0_M_PER_S2).abs() < 1e-9);
+    assert!(x.body.u.abs() < 1e-12 && x.body.q.abs() < 1e-12);
+    // Free fall: zero specific force, load factor 0.
+    assert!(acc.specific_force_body_m_per_s2.norm() < 1e-12);
+}
+
+#[test]
+fn hover_heave_sign_follows_collective() {
+    // Collective for thrust = (1 +- 0.15) W by blade-element momentum theory in hover:
+    // theta_0 = 3 [2 C_T / (a sigma) - tw / 4 + lambda / 2], lambda = sqrt(C_T / 2), then the
+    // mixer collective (theta0 = 10.1111 + 0.15636 coll deg). Inflow state at the momentum value.
+    let v = vehicle(Components::default());
+    let env = Environment::sea_level();
+    let r = 26.83 * FT_TO_M;
+    let tip = 27.0 * r;
+    let w = v.config().gross_weight_kg * G0_M_PER_S2;
+    let rho = 1.225;
+    for (factor, sign) in [(1.15, -1.0), (0.85, 1.0)] {
+        let ct = factor * w / (rho * std::f64::consts::PI * r * r * tip * tip);
+        let li = (ct / 2.0).sqrt();
+        let theta0 = 3.0 * (2.0 * ct / (A * SIGMA) - TWIST / 4.0 + li / 2.0);
+        let coll = (theta0 / DEG_TO_RAD - 10.1111) / 0.15636;
+        let x = hover_state(li);
+        let acc = AccelEstimate::steady(&x.body);
+        let (dx, out) = v.derivatives(&x, &controls(coll), &env, &acc);
+        assert!(
+            (out.thrust_n / (factor * w) - 1.0).abs() < 1e-3,
+            "thrust {}",
+            out.thrust_n
+        );
+        assert!(
+            dx.body.w * sign > 0.0,
+            "factor {factor}: w_dot {}",
+            dx.body.w
+        );
+    }
+}
+
+#[test]
+fn derivatives_finite_over_a_grid() {
+    let v = vehicle(Components::default());
+    let env = Environment::sea_level();
+    let mut n = 0;
+    for u_body in [-10.0, 0.0, 20.0, 40.0, 80.0] {
+        for w_body in [-10.0, 0.0, 5.0] {
+            for rates in [0.0, 0.3] {
+                for att in [-0.3, 0.0, 0.2] {
+                    for coll in [0.0, 50.0, 100.0] {
+                        for radius_ft in [20.0, 22.8, 26.83, 31.5, 35.0] {
+                            let mut x = hover_state(0.05);
+                            x.body.u = u_body;
+                            x.body.v = 0.3 * u_body;
+                            x.body.w = w_body;
+                            x.body.p = rates;
+                            x.body.q = -rates;
+                            x.body.r = rates;
+                            x.body.phi = att;
+                            x.body.theta = att;
+                            let mut u = controls(coll);
+                            u.radius_m = radius_ft * FT_TO_M;
+                            let acc = AccelEstimate::steady(&x.body);
+                            let (dx, out) = v.derivatives(&x, &u, &env, &acc);
+                            assert!(dx.to_vec().iter().all(|d| d.is_finite()), "{:?}", x);
+                            assert!(
+                                out.load_factor.is_finite() && out.tail_rotor_thrust_n.is_finite()
+                            );
+                            assert_eq!(out.radius_clamped, !(22.8..=31.5).contains(&radius_ft));
+                            n += 1;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert_eq!(n, 5 * 3 * 2 * 3 * 3 * 5);
+}
+
+#[test]
+fn step_is_deterministic() {
+    let v = vehicle(Components::default());
+    let env = Environment {
+        altitude_m: 61.0,
+        temperature_offset_k: 5.0,
+        wind_ned_m_per_s: Vec3::new(3.0, -2.0, 0.0),
+    };
+    let run = || {
+        let mut x = hover_state(0.06);
+        x.body.u = 20.0;
+        x.engine.fuel_flow_kg_per_s = 0.2;
+        x.engine.engine_torque_nm = 50_000.0;
+        let mut acc = AccelEstimate::steady(&x.body);
+        let u = controls(55.0);
+        for _ in 0..200 {
+            v.step(&mut x, &u, &env, &mut acc, 0.005);
+        }
+        (x.to_vec(), acc.specific_force_body_m_per_s2)
+    };
+    let (a, fa) = run();
+    let (b, fb) = run();
+    assert!(a
+        .iter()
+        .zip(b.iter())
+        .all(|(p, q)| p.to_bits() == q.to_bits()));
+    assert_eq!(fa, fb);
+}
+
+#[test]
+fn state_vector_round_trip_and_names() {
+    let v: Vec<f64> = (0..VehicleState::LEN)
+        .map(|i| i as f64 * 0.5 + 0.25)
+        .collect();
+    let x = VehicleState::from_slice(&v);
+    assert_eq!(x.to_vec().to_vec(), v);
+    assert!(VehicleState::try_from_slice(&v[..10]).is_none());
+    assert_eq!(VehicleState::NAMES[24], "omega");
+    assert_eq!(x.rotor.beta[2], v[15]);
+}
+
+#[test]
+fn outputs_in_the_heading_frame() {
+    // Heading 90 deg (east), flying east at 20 m/s and climbing 2 m/s, with a northward drift of
+    // 1 m/s: longitudinal 20, lateral -1 (to the left of the heading), vertical +2 up.
+    let v = vehicle(Components::default());
+    let mut x = hover_state(0.05);
+    x.body.psi = std::f64::consts::FRAC_PI_2;
+    let v_ned = Vec3::new(1.0, 20.0, -2.0);
+    let vb = x.body.ned_to_body() * v_ned;
+    x.body.u = vb.x;
+    x.body.v = vb.y;
+    x.body.w = vb.z;
+    x.body.down_m = -100.0;
+    let env = Environment {
+        altitude_m: 61.0,
+        ..Environment::sea_level()
+    };
+    let acc = AccelEstimate::steady(&x.body);
+    let (_, out) = v.derivatives(&x, &controls(50.0), &env, &acc);
+    assert!((out.ground_speed_longitudinal_m_per_s - 20.0).abs() < 1e-12);
+    assert!((out.ground_speed_lateral_m_per_s + 1.0).abs() < 1e-12);
+    assert!((out.vertical_speed_up_m_per_s - 2.0).abs() < 1e-12);
+    assert!((out.altitude_m - 161.0).abs() < 1e-12);
+}
