@@ -120,3 +120,34 @@ fn blockage_law_end_points() {
     assert!((tr.blockage(15.0 * KT_TO_M_PER_S) - 0.925).abs() < 1e-12);
     assert!((tr.blockage(31.0 * KT_TO_M_PER_S) - 1.0).abs() < 1e-12);
 }
+
+#[test]
+fn forward_flight_inflow_converges_to_glauert() {
+    // Edgewise flow (the tail rotor's disk is vertical, so body u is in its plane) and a side
+    // velocity through the disk: the converged inflow must satisfy Glauert's momentum relation
+    // C_T = 2 lambda_i sqrt(mu^2 + lambda^2) (blockage excluded) to rounding, and the
+    // blade-element thrust at that inflow.
+    let tr = TailRotor::uh60a().unwrap();
+    for (u, v) in [(20.0, 0.0), (60.0, -3.0), (80.0, 5.0), (5.0, 2.0)] {
+        let omega = tr.omega_nominal_rad_per_s;
+        let out = tr.evaluate(Vec3::new(u, v, 0.0), omega, 15.0 * DEG_TO_RAD, 1.225, u);
+        let tip = omega * tr.radius_m;
+        // In-plane speed: the velocity less its component along the shaft (0, cos 20, -sin 20).
+        let vel = Vec3::new(u, v, 0.0);
+        let axial = vel.dot(&tr.thrust_direction_body());
+        let mu = (vel.norm_squared() - axial * axial).sqrt() / tip;
+        let glauert = 2.0 * out.lambda_i * (mu * mu + out.lambda * out.lambda).sqrt();
+        assert!(
+            (out.ct - glauert).abs() < 1e-12,
+            "u {u}: ct {} vs {glauert}",
+            out.ct
+        );
+        let b = tr.tip_loss_factor;
+        let g = tr.lift_curve_slope_per_rad * tr.solidity() / 2.0;
+        let ct_be = g
+            * (out.lambda * (b * b / 2.0 + mu * mu / 4.0)
+                + out.theta_rad * (b.powi(3) / 3.0 + b * mu * mu / 2.0)
+                + tr.twist_rad * (b.powi(4) / 4.0 + b * b * mu * mu / 4.0));
+        assert!((out.ct - ct_be).abs() < 1e-12);
+    }
+}
