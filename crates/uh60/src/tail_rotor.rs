@@ -25,7 +25,8 @@ use nalgebra::Matrix3;
 use serde::Deserialize;
 use std::f64::consts::PI;
 
-/// Newton iterations on the uniform inflow (converges to < 1e-12 in hover and forward flight).
+/// Most Newton iterations on the uniform inflow (4 to 6 reach rounding in hover and forward
+/// flight; the loop stops there).
 const INFLOW_ITERATIONS: usize = 12;
 
 #[derive(Deserialize)]
@@ -94,6 +95,9 @@ pub struct TailRotor {
     pub hub_wl_in: f64,
     /// Body-to-shaft rotation: shaft z axis is opposite the thrust.
     body_to_shaft: Matrix3<f64>,
+    /// Lock number over air density, m^3/kg.
+    lock_per_density: f64,
+    bailey: [[f64; 3]; 16],
 }
 
 /// One tail-rotor evaluation.
@@ -153,6 +157,11 @@ impl TailRotor {
             hub_bl_in: 0.0,
             hub_wl_in: t.hub_location_in.wl,
             body_to_shaft: Matrix3::new(1.0, 0.0, 0.0, 0.0, cg, sg, 0.0, -sg, cg),
+            lock_per_density: t.lift_curve_slope_per_rad
+                * (t.chord_ft * FT_TO_M)
+                * (t.radius_ft * FT_TO_M).powi(4)
+                / (t.flap_inertia_slug_ft2 * SLUG_FT2_TO_KG_M2),
+            bailey: bailey_coefficients(t.tip_loss_factor),
         })
     }
 
@@ -223,6 +232,10 @@ impl TailRotor {
             let dh = 2.0 * d * (vp - x * lam / vp) + c;
             let step = if dh.abs() > 1e-9 { h / dh } else { 0.0 };
             x -= step.clamp(-0.05, 0.05);
+            // Quadratic convergence: stop once the update is at rounding level.
+            if step.abs() < 1e-14 {
+                break;
+            }
         }
         let lambda_i = x;
         let lambda = mu_z - lambda_i;
@@ -251,51 +264,72 @@ impl TailRotor {
 
     /// Bailey's torque coefficient (profile drag polynomial and Lock-number flapping terms).
     fn torque_coefficient(&self, lam: f64, th: f64, mu2: f64, rho: f64) -> f64 {
-        let b = self.tip_loss_factor;
-        let bp = |k: i32| b.powi(k);
-        let lock = rho * self.lift_curve_slope_per_rad * self.chord_m * self.radius_m.powi(4)
-            / self.flap_inertia_kg_m2;
+        let lock = rho * self.lock_per_density;
         let g2 = lock * lock;
+        let k = |i: usize| {
+            let [k0, k1, k2] = self.bailey[i];
+            k0 + (k1 + k2 * g2) * mu2
+        };
         let tw = self.twist_rad;
         let a = self.lift_curve_slope_per_rad;
         let (d0, d1, d2) = (self.d0, self.d1, self.d2);
-        // Induced/lift terms (BT4x) and profile terms (BT5x) of Bailey's expansion.
-        let bt41 = bp(2) / 2.0 + (1.25 + bp(2) / 1296.0 * g2) * mu2;
-        let bt42 = bp(3) / 3.0 + (8.0 / 3.0 * b + bp(9) / 864.0 * g2) * mu2;
-        let bt43 = bp(4) / 4.0 + (2.0 * bp(2) + bp(10) / 1080.0 * g2) * mu2;
-        let bt44 = (8.0 / 9.0 * bp(2) + bp(10) / 2304.0 * g2) * mu2;
-        let bt45 = (4.0 / 3.0 * bp(3) + bp(11) / 1440.0 * g2) * mu2;
-        let bt46 = (bp(4) / 2.0 + bp(12) / 3600.0 * g2) * mu2;
-        let bt51 = 0.25 * (1.0 + mu2);
-        let bt52 = 1.0 / 3.0;
-        let bt53 = bt51;
-        let bt54 = 0.2 + mu2 / 6.0;
-        let s25 = -0.25 + 1.0 / bp(2) + 0.5 / bp(4);
-        let s26 = bp(4) / 162.0 - bp(5) / 81.0 + bp(6) / 144.0;
-        let s27 = 4.0 / 3.0 / b * (1.0 + 1.0 / bp(2));
-        let s28 = bp(5) / 108.0 - bp(6) / 54.0 + bp(7) / 96.0;
-        let s29 = 1.0 + 1.0 / bp(2);
-        let s30 = bp(6) / 135.0 * (1.0 - 2.0 * b) + bp(8) / 120.0;
-        let s31 = 0.25 + 8.0 / 9.0 / bp(2);
-        let s32 = bp(6) / 288.0 - bp(7) / 144.0 + bp(8) / 256.0;
-        let s33 = 1.0 / 3.0 + 4.0 / 3.0 / b;
-        let s34 = bp(7) / 180.0 - bp(8) / 90.0 + bp(9) / 160.0;
-        let s35 = bp(8) / 450.0 - bp(9) / 225.0 + bp(10) / 400.0;
-        let bt55 = 0.5 + (s25 + s26 * g2) * mu2;
-        let bt56 = 2.0 / 3.0 + (s27 + s28 * g2) * mu2;
-        let bt57 = 0.5 + (s29 + s30 * g2) * mu2;
-        let bt58 = 0.25 + (s31 + s32 * g2) * mu2;
-        let bt59 = 0.4 + (s33 + s34 * g2) * mu2;
-        let bt510 = 1.0 / 6.0 + (0.625 + s35 * g2) * mu2;
-        let sigma = self.solidity();
-        0.5 * sigma
-            * ((d2 * bt55 - a * bt41) * lam * lam
-                + (d2 * bt56 - a * bt42) * th * lam
-                + (d2 * bt57 - a * bt43) * tw * lam
-                + (d2 * bt58 - a * bt44) * th * th
-                + (d2 * bt59 - a * bt45) * tw * th
-                + (d2 * bt510 - a * bt46) * tw * tw
-                + d0 * bt51
-                + d1 * (bt52 * lam + bt53 * th + bt54 * tw))
+        0.5 * self.solidity()
+            * ((d2 * k(10) - a * k(0)) * lam * lam
+                + (d2 * k(11) - a * k(1)) * th * lam
+                + (d2 * k(12) - a * k(2)) * tw * lam
+                + (d2 * k(13) - a * k(3)) * th * th
+                + (d2 * k(14) - a * k(4)) * tw * th
+                + (d2 * k(15) - a * k(5)) * tw * tw
+                + d0 * k(6)
+                + d1 * (k(7) * lam + k(8) * th + k(9) * tw))
     }
+}
+
+/// Bailey's torque-expansion coefficients `[k0, k1, k2]` (`k0 + (k1 + k2 gamma^2) mu^2`, gamma the
+/// Lock number) for tip-loss factor `b`, in the order BT41..BT46, BT51..BT54, BT55..BT510 of
+/// GenHel.
+fn bailey_coefficients(b: f64) -> [[f64; 3]; 16] {
+    let bp = |k: i32| b.powi(k);
+    [
+        [bp(2) / 2.0, 1.25, bp(2) / 1296.0],
+        [bp(3) / 3.0, 8.0 / 3.0 * b, bp(9) / 864.0],
+        [bp(4) / 4.0, 2.0 * bp(2), bp(10) / 1080.0],
+        [0.0, 8.0 / 9.0 * bp(2), bp(10) / 2304.0],
+        [0.0, 4.0 / 3.0 * bp(3), bp(11) / 1440.0],
+        [0.0, bp(4) / 2.0, bp(12) / 3600.0],
+        [0.25, 0.25, 0.0],
+        [1.0 / 3.0, 0.0, 0.0],
+        [0.25, 0.25, 0.0],
+        [0.2, 1.0 / 6.0, 0.0],
+        [
+            0.5,
+            -0.25 + 1.0 / bp(2) + 0.5 / bp(4),
+            bp(4) / 162.0 - bp(5) / 81.0 + bp(6) / 144.0,
+        ],
+        [
+            2.0 / 3.0,
+            4.0 / 3.0 / b * (1.0 + 1.0 / bp(2)),
+            bp(5) / 108.0 - bp(6) / 54.0 + bp(7) / 96.0,
+        ],
+        [
+            0.5,
+            1.0 + 1.0 / bp(2),
+            bp(6) / 135.0 * (1.0 - 2.0 * b) + bp(8) / 120.0,
+        ],
+        [
+            0.25,
+            0.25 + 8.0 / 9.0 / bp(2),
+            bp(6) / 288.0 - bp(7) / 144.0 + bp(8) / 256.0,
+        ],
+        [
+            0.4,
+            1.0 / 3.0 + 4.0 / 3.0 / b,
+            bp(7) / 180.0 - bp(8) / 90.0 + bp(9) / 160.0,
+        ],
+        [
+            1.0 / 6.0,
+            0.625,
+            bp(8) / 450.0 - bp(9) / 225.0 + bp(10) / 400.0,
+        ],
+    ]
 }
