@@ -838,6 +838,7 @@ impl<R: RotorModel> Vehicle<R> {
 
     /// One fixed RK4 step of `dt` seconds; updates `acc` from the derivative at the end of the
     /// step and returns the outputs there. The rotor azimuth is wrapped to [0, 2 pi).
+    /// Five evaluations: the four RK4 stages and one at the end for the outputs.
     pub fn step(
         &self,
         x: &mut VehicleState,
@@ -846,6 +847,48 @@ impl<R: RotorModel> Vehicle<R> {
         acc: &mut AccelEstimate,
         dt: f64,
     ) -> VehicleOutputs {
+        let k1 = self.derivatives(x, u, env, acc).0.to_vec();
+        self.rk4_from(x, &k1, u, env, acc, dt);
+        let (_, out) = self.derivatives(x, u, env, acc);
+        acc.update_from(&out);
+        out
+    }
+
+    /// `n` RK4 steps of `dt` seconds with the controls held, returning the outputs at the end.
+    /// Each step's first stage reuses the previous step's end-of-step evaluation (4 evaluations
+    /// per step, plus one): the only difference from `n` calls of [`Self::step`] is that this
+    /// first stage sees the acceleration estimate of one evaluation earlier.
+    pub fn step_n(
+        &self,
+        x: &mut VehicleState,
+        u: &Controls,
+        env: &Environment,
+        acc: &mut AccelEstimate,
+        dt: f64,
+        n: usize,
+    ) -> VehicleOutputs {
+        let (k, mut out) = self.derivatives(x, u, env, acc);
+        let mut k1 = k.to_vec();
+        for _ in 0..n {
+            self.rk4_from(x, &k1, u, env, acc, dt);
+            let (k, o) = self.derivatives(x, u, env, acc);
+            acc.update_from(&o);
+            k1 = k.to_vec();
+            out = o;
+        }
+        out
+    }
+
+    /// Advance `x` by one RK4 step given its first stage `k1`.
+    fn rk4_from(
+        &self,
+        x: &mut VehicleState,
+        k1: &[f64; VehicleState::LEN],
+        u: &Controls,
+        env: &Environment,
+        acc: &AccelEstimate,
+        dt: f64,
+    ) {
         const N: usize = VehicleState::LEN;
         let x0 = x.to_vec();
         let eval = |xs: &[f64; N]| {
@@ -860,8 +903,7 @@ impl<R: RotorModel> Vehicle<R> {
             }
             y
         };
-        let k1 = eval(&x0);
-        let k2 = eval(&add(&x0, &k1, dt / 2.0));
+        let k2 = eval(&add(&x0, k1, dt / 2.0));
         let k3 = eval(&add(&x0, &k2, dt / 2.0));
         let k4 = eval(&add(&x0, &k3, dt));
         let mut x1 = x0;
@@ -870,10 +912,14 @@ impl<R: RotorModel> Vehicle<R> {
         }
         x1[12] = x1[12].rem_euclid(std::f64::consts::TAU);
         *x = VehicleState::from_slice(&x1);
-        let (_, out) = self.derivatives(x, u, env, acc);
-        acc.omega_dot_body_rad_per_s2 = out.omega_dot_body_rad_per_s2;
-        acc.specific_force_body_m_per_s2 = out.specific_force_body_m_per_s2;
-        acc.rotor_omega_dot_rad_per_s2 = out.rotor_speed_dot_rad_per_s2;
-        out
+    }
+}
+
+impl AccelEstimate {
+    /// Take the body and rotor-speed accelerations of an evaluation.
+    pub fn update_from(&mut self, out: &VehicleOutputs) {
+        self.omega_dot_body_rad_per_s2 = out.omega_dot_body_rad_per_s2;
+        self.specific_force_body_m_per_s2 = out.specific_force_body_m_per_s2;
+        self.rotor_omega_dot_rad_per_s2 = out.rotor_speed_dot_rad_per_s2;
     }
 }

@@ -261,3 +261,36 @@ fn outputs_in_the_heading_frame() {
     assert!((out.vertical_speed_up_m_per_s - 2.0).abs() < 1e-12);
     assert!((out.altitude_m - 161.0).abs() < 1e-12);
 }
+
+#[test]
+fn step_n_matches_repeated_steps() {
+    let v = vehicle(Components::default());
+    let env = Environment::sea_level();
+    let u = controls(55.0);
+    let start = || {
+        let mut x = hover_state(0.06);
+        x.body.u = 20.0;
+        x.body.q = 0.05;
+        x.engine.fuel_flow_kg_per_s = 0.2;
+        x.engine.engine_torque_nm = 50_000.0;
+        (x, AccelEstimate::steady(&x.body))
+    };
+    // One step: the same evaluations in the same order, so the same bits.
+    let (mut xa, mut aa) = start();
+    let (mut xb, mut ab) = start();
+    let oa = v.step(&mut xa, &u, &env, &mut aa, 0.005);
+    let ob = v.step_n(&mut xb, &u, &env, &mut ab, 0.005, 1);
+    assert_eq!(xa.to_vec(), xb.to_vec());
+    assert_eq!(oa.thrust_n.to_bits(), ob.thrust_n.to_bits());
+    // Many steps: only the acceleration estimate of the first stage lags by one evaluation;
+    // with this double the hub-motion terms do not enter, so the states agree to rounding.
+    let (mut xa, mut aa) = start();
+    let (mut xb, mut ab) = start();
+    for _ in 0..50 {
+        v.step(&mut xa, &u, &env, &mut aa, 0.005);
+    }
+    v.step_n(&mut xb, &u, &env, &mut ab, 0.005, 50);
+    for (a, b) in xa.to_vec().iter().zip(xb.to_vec()) {
+        assert!((a - b).abs() <= 1e-9 * a.abs().max(1.0), "{a} vs {b}");
+    }
+}
