@@ -282,8 +282,10 @@ fn step_n_matches_repeated_steps() {
     let ob = v.step_n(&mut xb, &u, &env, &mut ab, 0.005, 1);
     assert_eq!(xa.to_vec(), xb.to_vec());
     assert_eq!(oa.thrust_n.to_bits(), ob.thrust_n.to_bits());
-    // Many steps: only the acceleration estimate of the first stage lags by one evaluation;
-    // with this double the hub-motion terms do not enter, so the states agree to rounding.
+    // Many steps: only the acceleration estimate of the first stage lags by one evaluation.
+    // This double ignores the hub motion, but the stabilator schedule reads the lateral
+    // acceleration from the estimate, so the two runs differ by that lag: first order in the
+    // change of the estimate over one step, here ~1e-8 relative; 1e-6 bounds it.
     let (mut xa, mut aa) = start();
     let (mut xb, mut ab) = start();
     for _ in 0..50 {
@@ -291,6 +293,6 @@ fn step_n_matches_repeated_steps() {
     }
     v.step_n(&mut xb, &u, &env, &mut ab, 0.005, 50);
     for (a, b) in xa.to_vec().iter().zip(xb.to_vec()) {
-        assert!((a - b).abs() <= 1e-9 * a.abs().max(1.0), "{a} vs {b}");
+        assert!((a - b).abs() <= 1e-6 * a.abs().max(1.0), "{a} vs {b}");
     }
 }
