@@ -284,8 +284,10 @@ fn step_n_matches_repeated_steps() {
     assert_eq!(oa.thrust_n.to_bits(), ob.thrust_n.to_bits());
     // Many steps: only the acceleration estimate of the first stage lags by one evaluation.
     // This double ignores the hub motion, but the stabilator schedule reads the lateral
-    // acceleration from the estimate, so the two runs differ by that lag: first order in the
-    // change of the estimate over one step, here ~1e-8 relative; 1e-6 bounds it.
+    // acceleration from the estimate, so the two runs differ by that lag. The estimate jumps
+    // from the steady 1 g start to the untrimmed state's value after the first step; one stage
+    // with the old value changes the incidence by ~0.04 deg, the stabilator force by ~2 N and w
+    // by ~1.5e-6 m/s (2 N x 0.005 s / 7000 kg): 1e-5 relative bounds it.
     let (mut xa, mut aa) = start();
     let (mut xb, mut ab) = start();
     for _ in 0..50 {
@@ -293,6 +295,6 @@ fn step_n_matches_repeated_steps() {
     }
     v.step_n(&mut xb, &u, &env, &mut ab, 0.005, 50);
     for (a, b) in xa.to_vec().iter().zip(xb.to_vec()) {
-        assert!((a - b).abs() <= 1e-6 * a.abs().max(1.0), "{a} vs {b}");
+        assert!((a - b).abs() <= 1e-5 * a.abs().max(1.0), "{a} vs {b}");
     }
 }
