@@ -298,3 +298,30 @@ fn step_n_matches_repeated_steps() {
         assert!((a - b).abs() <= 1e-5 * a.abs().max(1.0), "{a} vs {b}");
     }
 }
+
+#[test]
+fn step_n_without_empennage_agrees_to_rounding() {
+    // With the stabilator off nothing in this configuration reads the acceleration estimate
+    // (the double ignores hub motion), so step_n and repeated steps must agree to rounding.
+    let v = vehicle(Components {
+        empennage: false,
+        ..Components::default()
+    });
+    let env = Environment::sea_level();
+    let u = controls(55.0);
+    let mut xa = hover_state(0.06);
+    xa.body.u = 20.0;
+    xa.body.q = 0.05;
+    xa.engine.fuel_flow_kg_per_s = 0.2;
+    xa.engine.engine_torque_nm = 50_000.0;
+    let mut xb = xa;
+    let mut aa = AccelEstimate::steady(&xa.body);
+    let mut ab = aa;
+    for _ in 0..50 {
+        v.step(&mut xa, &u, &env, &mut aa, 0.005);
+    }
+    v.step_n(&mut xb, &u, &env, &mut ab, 0.005, 50);
+    for (a, b) in xa.to_vec().iter().zip(xb.to_vec()) {
+        assert!((a - b).abs() <= 1e-12 * a.abs().max(1.0), "{a} vs {b}");
+    }
+}
