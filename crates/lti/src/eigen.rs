@@ -80,6 +80,7 @@ pub fn eigen_analysis(
         .ok_or_else(|| LtiError::Eigen("Schur decomposition did not converge".into()))?;
     let lambdas = schur.complex_eigenvalues();
     let at = a.transpose();
+    let neutral_threshold = 1e-8 * a.amax().max(1.0);
     let mut modes = Vec::new();
     for lambda in lambdas.iter().copied() {
         // Report each complex pair once, by its upper member.
@@ -102,7 +103,13 @@ pub fn eigen_analysis(
         };
         let wn = lambda.norm();
         let oscillatory = lambda.im != 0.0;
-        let name = modes::name_mode(lambda.re, lambda.im, &participation, state_names, naming);
+        // Roots at zero to working precision come from kinematic integrators (heading, position)
+        // or from repeated neutral roots whose participation is not defined: name them as such.
+        let name = if lambda.norm() < neutral_threshold {
+            "neutral (heading / position)".to_string()
+        } else {
+            modes::name_mode(lambda.re, lambda.im, &participation, state_names, naming)
+        };
         modes.push(Mode {
             eigenvalue_re: lambda.re,
             eigenvalue_im: lambda.im,

@@ -85,3 +85,405 @@ pub mod jacobian {
         Ok(out)
     }
 }
+
+use lti::{InputGroup, LinearModel, LtiError, Mode, ModeNaming, OperatingPoint, Signal};
+
+use crate::mbc;
+use crate::trim::model::{
+    FlightModel, FlightState, Inputs, Observed, BODY_NAMES, DOWN, EAST, NORTH, OMEGA, PSI,
+};
+use crate::trim::{condition, periodic, TrimResult};
+
+/// States of the full linear model (the state vector of the specification, flapping in
+/// multi-blade coordinates).
+pub const STATE_NAMES: [&str; 26] = [
+    "u",
+    "v",
+    "w",
+    "p",
+    "q",
+    "r",
+    "phi",
+    "theta",
+    "psi",
+    "x_north",
+    "y_east",
+    "z_down",
+    "beta0",
+    "beta1s",
+    "beta1c",
+    "betad",
+    "beta0_dot",
+    "beta1s_dot",
+    "beta1c_dot",
+    "betad_dot",
+    "lambda0",
+    "lambda1s",
+    "lambda1c",
+    "omega",
+    "chi_f",
+    "q_e",
+];
+const STATE_UNITS: [&str; 26] = [
+    "m/s",
+    "m/s",
+    "m/s",
+    "rad/s",
+    "rad/s",
+    "rad/s",
+    "rad",
+    "rad",
+    "rad",
+    "m",
+    "m",
+    "m",
+    "rad",
+    "rad",
+    "rad",
+    "rad",
+    "rad/s",
+    "rad/s",
+    "rad/s",
+    "rad/s",
+    "1",
+    "1",
+    "1",
+    "rad/s",
+    "engine fuel-flow unit",
+    "N m",
+];
+/// Offsets in [`STATE_NAMES`].
+pub const FLAP: usize = 12;
+pub const FLAP_RATE: usize = 16;
+pub const INFLOW: usize = 20;
+pub const ENGINE: usize = 23;
+
+/// Pilot inputs u1 and the morphing input u2.
+pub const CONTROL_NAMES: [&str; 5] = ["lat", "long", "coll", "ped", "tht"];
+pub const RADIUS_NAME: &str = "radius";
+
+/// Outputs of the full model. The first four are the controller's inner-loop outputs.
+pub const OUTPUT_NAMES: [&str; 19] = [
+    "phi",
+    "theta",
+    "v_z_up",
+    "r",
+    "v_x_heading",
+    "v_y_heading",
+    "altitude",
+    "psi",
+    "p",
+    "q",
+    "u",
+    "v",
+    "w",
+    "thrust",
+    "torque",
+    "power_total",
+    "theta0",
+    "theta1s",
+    "theta1c",
+];
+const OUTPUT_UNITS: [&str; 19] = [
+    "rad", "rad", "m/s", "rad/s", "m/s", "m/s", "m", "rad", "rad/s", "rad/s", "m/s", "m/s", "m/s",
+    "N", "N m", "W", "rad", "rad", "rad",
+];
+/// States, inputs and outputs of the controller's quasi-steady model.
+pub const REDUCED_STATES: [&str; 8] = ["u", "v", "w", "p", "q", "r", "phi", "theta"];
+pub const REDUCED_CONTROLS: [&str; 4] = ["lat", "long", "coll", "ped"];
+pub const REDUCED_OUTPUTS: [&str; 6] =
+    ["phi", "theta", "v_z_up", "r", "v_x_heading", "v_y_heading"];
+
+/// Settings of [`linearize`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearizeOptions {
+    /// Azimuth samples per revolution of the periodic orbit (the Jacobian is averaged over them).
+    pub azimuth_samples: usize,
+    pub steps_per_revolution: usize,
+}
+
+impl Default for LinearizeOptions {
+    fn default() -> Self {
+        Self {
+            azimuth_samples: 12,
+            steps_per_revolution: 72,
+        }
+    }
+}
+
+/// Full and reduced models with the full model's eigen-analysis.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Linearization {
+    pub full: LinearModel,
+    pub reduced: LinearModel,
+    pub modes: Vec<Mode>,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum LinearizeError {
+    #[error("the trim point did not converge: {0}")]
+    NotTrimmed(String),
+    #[error(transparent)]
+    Lti(#[from] LtiError),
+}
+
+/// The linear state vector of a flight state (flapping in multi-blade coordinates at its azimuth).
+pub fn to_linear_state(x: &FlightState) -> [f64; 26] {
+    let mut v = [0.0; 26];
+    v[..12].copy_from_slice(&x.body);
+    let (m, m_dot) = mbc::blades_to_mbc(
+        x.rotor.psi,
+        x.engine[OMEGA],
+        &x.rotor.beta,
+        &x.rotor.beta_dot,
+    );
+    v[FLAP..FLAP + 4].copy_from_slice(&m);
+    v[FLAP_RATE..FLAP_RATE + 4].copy_from_slice(&m_dot);
+    v[INFLOW..INFLOW + 3].copy_from_slice(&x.rotor.lambda);
+    v[ENGINE..].copy_from_slice(&x.engine);
+    v
+}
+
+/// The flight state of a linear state vector at rotor azimuth `psi_rad`.
+pub fn from_linear_state(v: &[f64], psi_rad: f64) -> FlightState {
+    let mut x = FlightState::default();
+    x.body.copy_from_slice(&v[..12]);
+    x.engine.copy_from_slice(&v[ENGINE..]);
+    let m: [f64; 4] = std::array::from_fn(|i| v[FLAP + i]);
+    let m_dot: [f64; 4] = std::array::from_fn(|i| v[FLAP_RATE + i]);
+    let (beta, beta_dot) = mbc::mbc_to_blades(psi_rad, x.engine[OMEGA], &m, &m_dot);
+    x.rotor.psi = psi_rad;
+    x.rotor.beta = beta;
+    x.rotor.beta_dot = beta_dot;
+    x.rotor.lambda.copy_from_slice(&v[INFLOW..INFLOW + 3]);
+    x
+}
+
+/// d/dt of the linear state vector from a flight state and its derivative.
+pub fn linear_derivative(x: &FlightState, x_dot: &FlightState) -> [f64; 26] {
+    let mut v = [0.0; 26];
+    v[..12].copy_from_slice(&x_dot.body);
+    let (psi, omega, omega_dot) = (x.rotor.psi, x.engine[OMEGA], x_dot.engine[OMEGA]);
+    // d/dt of the multi-blade angles uses the blade rates the model returns (= the state's).
+    let (_, m_dot) = mbc::blades_to_mbc(psi, omega, &x.rotor.beta, &x_dot.rotor.beta);
+    let m_ddot = mbc::mbc_second_derivative(
+        psi,
+        omega,
+        omega_dot,
+        &x.rotor.beta,
+        &x_dot.rotor.beta,
+        &x_dot.rotor.beta_dot,
+    );
+    v[FLAP..FLAP + 4].copy_from_slice(&m_dot);
+    v[FLAP_RATE..FLAP_RATE + 4].copy_from_slice(&m_ddot);
+    v[INFLOW..INFLOW + 3].copy_from_slice(&x_dot.rotor.lambda);
+    v[ENGINE..].copy_from_slice(&x_dot.engine);
+    v
+}
+
+/// The outputs of [`OUTPUT_NAMES`] from a state, its derivative and the model's observations.
+pub fn outputs(x: &FlightState, x_dot: &FlightState, o: &Observed, y: &mut [f64]) {
+    let (sp, cp) = x.body[PSI].sin_cos();
+    let (n_dot, e_dot) = (x_dot.body[NORTH], x_dot.body[EAST]);
+    let b = &x.body;
+    let vals = [
+        b[6],
+        b[7],
+        -x_dot.body[DOWN],
+        b[5],
+        cp * n_dot + sp * e_dot,
+        -sp * n_dot + cp * e_dot,
+        -b[DOWN],
+        b[PSI],
+        b[3],
+        b[4],
+        b[0],
+        b[1],
+        b[2],
+        o.thrust_n,
+        o.torque_nm,
+        o.power_total_w,
+        o.theta0_rad,
+        o.theta1s_rad,
+        o.theta1c_rad,
+    ];
+    y.copy_from_slice(&vals);
+}
+
+/// Central-difference step of each linear state (scaled to its trim magnitude where it has one).
+fn state_steps(x0: &[f64; 26]) -> [f64; 26] {
+    let mut h = [0.0; 26];
+    for (i, hi) in h.iter_mut().enumerate() {
+        *hi = match i {
+            0..=2 => 0.05,                         // m/s
+            3..=5 => 1e-3,                         // rad/s
+            6..=8 => 1e-3,                         // rad
+            9..=11 => 1.0,                         // m
+            12..=15 => 1e-4,                       // rad
+            16..=19 => 1e-3,                       // rad/s
+            20..=22 => 1e-5,                       // inflow ratio
+            ENGINE => 1e-3 * x0[i].abs().max(1.0), // rad/s
+            _ => 1e-4 * x0[i].abs().max(1e-3),
+        };
+    }
+    h
+}
+
+/// Linearises `model` about a converged trim point: revolution-averaged Jacobians in
+/// multi-blade coordinates, the 8-state reduction, and the full model's modes.
+pub fn linearize<M: FlightModel>(
+    model: &M,
+    trim: &TrimResult,
+    opts: &LinearizeOptions,
+) -> Result<Linearization, LinearizeError> {
+    trim.ensure_converged()
+        .map_err(|e| LinearizeError::NotTrimmed(e.to_string()))?;
+    let atm = crate::trim::model::Atmosphere {
+        altitude_m: trim.request.altitude_m,
+        temperature_offset_k: trim.request.temperature_offset_k,
+    };
+    let acc = condition::steady_acceleration(&trim.state.body, model.gravity_m_per_s2());
+    let orbit = periodic::samples(
+        model,
+        &trim.state,
+        &trim.inputs,
+        &atm,
+        &acc,
+        opts.steps_per_revolution,
+        opts.azimuth_samples,
+    );
+    let linear_orbit: Vec<[f64; 26]> = orbit.iter().map(to_linear_state).collect();
+    let sticks = trim.inputs.sticks();
+    let u_ref = [
+        sticks[0],
+        sticks[1],
+        sticks[2],
+        sticks[3],
+        sticks[4],
+        trim.inputs.radius_m,
+    ];
+    let state_step = state_steps(&linear_orbit[0]);
+    let input_step = [0.1, 0.1, 0.1, 0.1, 0.1, 1e-3];
+    let p = jacobian::Perturbation {
+        state_step: &state_step,
+        input_step: &input_step,
+        n_outputs: OUTPUT_NAMES.len(),
+        samples: orbit.len(),
+    };
+    let f =
+        |j: usize, xl: &[f64], u: &[f64], xd: &mut [f64], y: &mut [f64]| -> Result<(), LtiError> {
+            let x = from_linear_state(xl, orbit[j].rotor.psi);
+            let inputs = Inputs {
+                lateral_pct: u[0],
+                longitudinal_pct: u[1],
+                collective_pct: u[2],
+                pedal_pct: u[3],
+                throttle_pct: u[4],
+                radius_m: u[5],
+            };
+            let (dx, obs) = model.derivatives(&x, &inputs, &atm, &acc);
+            xd.copy_from_slice(&linear_derivative(&x, &dx));
+            outputs(&x, &dx, &obs, y);
+            Ok(())
+        };
+    let jac = jacobian::averaged(&p, &u_ref, |j, x| x.copy_from_slice(&linear_orbit[j]), f)?;
+
+    // Operating point: revolution means of the states and outputs.
+    let mut state_trim = vec![0.0; 26];
+    let mut output_trim = vec![0.0; OUTPUT_NAMES.len()];
+    let mut y = vec![0.0; OUTPUT_NAMES.len()];
+    let w = 1.0 / orbit.len() as f64;
+    for (x, xl) in orbit.iter().zip(&linear_orbit) {
+        let (dx, obs) = model.derivatives(x, &trim.inputs, &atm, &acc);
+        outputs(x, &dx, &obs, &mut y);
+        for i in 0..26 {
+            state_trim[i] += w * xl[i];
+        }
+        for i in 0..y.len() {
+            output_trim[i] += w * y[i];
+        }
+    }
+    let r = &trim.request;
+    let mut conditions: std::collections::BTreeMap<String, f64> = [
+        ("airspeed_m_per_s", r.airspeed_m_per_s),
+        ("flight_path_angle_rad", r.flight_path_angle_rad),
+        ("heading_rad", r.heading_rad),
+        ("turn_rate_rad_per_s", r.turn_rate_rad_per_s),
+        ("altitude_m", r.altitude_m),
+        ("temperature_offset_k", r.temperature_offset_k),
+        ("radius_m", r.radius_m),
+        ("sideslip_rad", trim.sideslip_rad),
+        ("omega_rad_per_s", trim.state.engine[OMEGA]),
+    ]
+    .into_iter()
+    .map(|(k, v)| (k.to_string(), v))
+    .collect();
+    conditions.extend(model.describe());
+    let op = OperatingPoint {
+        description: format!(
+            "trim at {:.1} kt, flight path {:.1} deg, radius {:.2} ft, altitude {:.0} ft; revolution-averaged, {} azimuth samples",
+            r.airspeed_m_per_s / crate::units::KT_TO_M_PER_S,
+            r.flight_path_angle_rad.to_degrees(),
+            r.radius_m * crate::units::M_TO_FT,
+            r.altitude_m * crate::units::M_TO_FT,
+            orbit.len()
+        ),
+        conditions,
+        state_trim,
+        output_trim,
+    };
+    let sig = |n: &[&str], u: &[&str]| -> Vec<Signal> {
+        n.iter().zip(u).map(|(a, b)| Signal::new(*a, *b)).collect()
+    };
+    let full = LinearModel::new(
+        sig(&STATE_NAMES, &STATE_UNITS),
+        sig(&OUTPUT_NAMES, &OUTPUT_UNITS),
+        jac.a,
+        jac.c,
+        op,
+    )?
+    .with_input_group(InputGroup {
+        name: "controls".into(),
+        inputs: sig(&CONTROL_NAMES, &["%"; 5]),
+        trim: u_ref[..5].to_vec(),
+        b: jac.b.columns(0, 5).into_owned(),
+        d: jac.d.columns(0, 5).into_owned(),
+    })?
+    .with_input_group(InputGroup {
+        name: RADIUS_NAME.into(),
+        inputs: sig(&[RADIUS_NAME], &["m"]),
+        trim: vec![u_ref[5]],
+        b: jac.b.columns(5, 1).into_owned(),
+        d: jac.d.columns(5, 1).into_owned(),
+    })?;
+    let reduced = reduce_for_controller(&full)?;
+    let naming = ModeNaming {
+        rotor_speed_rad_per_s: Some(trim.state.engine[OMEGA]),
+    };
+    let modes = full.modes(&naming)?;
+    Ok(Linearization {
+        full,
+        reduced,
+        modes,
+    })
+}
+
+/// The controller's 8-state model: rotor (flap, inflow) residualised; heading, position,
+/// propulsion states and the throttle truncated (held at trim).
+pub fn reduce_for_controller(full: &LinearModel) -> Result<LinearModel, LtiError> {
+    let residualise: Vec<&str> = STATE_NAMES[FLAP..ENGINE].to_vec();
+    let truncate: Vec<&str> = BODY_NAMES[8..]
+        .iter()
+        .copied()
+        .chain(STATE_NAMES[ENGINE..].iter().copied())
+        .collect();
+    let mut reduced = full
+        .select_inputs("controls", &REDUCED_CONTROLS)?
+        .select_outputs(&REDUCED_OUTPUTS)?
+        .reduce(&REDUCED_STATES, &residualise, &truncate)?;
+    reduced
+        .operating_point
+        .description
+        .push_str("; 8-state quasi-steady reduction (rotor residualised, propulsion truncated)");
+    Ok(reduced)
+}

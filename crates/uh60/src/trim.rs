@@ -76,8 +76,8 @@ pub mod newton {
         let n = x0.len();
         let m = opts.residual_scale.len();
         let clamp = |x: &mut [f64]| {
-            for i in 0..n {
-                x[i] = x[i].clamp(opts.lower[i], opts.upper[i]);
+            for ((xi, lo), hi) in x.iter_mut().zip(&opts.lower).zip(&opts.upper).take(n) {
+                *xi = xi.clamp(*lo, *hi);
             }
         };
         let mut x = x0.to_vec();
@@ -167,4 +167,853 @@ pub mod newton {
         };
         Ok(report(&x, &r, norm, opts.max_iterations, outcome))
     }
+}
+
+pub mod model {
+    //! What trim and linearisation need from a flight model, in flat form so that the algorithms
+    //! do not depend on how the vehicle assembles its components. The vehicle implements
+    //! [`FlightModel`] by converting to and from its own state and control types.
+
+    use serde::{Deserialize, Serialize};
+
+    use crate::rotor::RotorState;
+    use crate::Vec3;
+
+    /// Rigid-body state layout: body-axis velocities (m/s), rates (rad/s), Euler 3-2-1 angles
+    /// (rad), flat-earth position north / east / down (m).
+    pub const BODY_NAMES: [&str; 12] = [
+        "u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_north", "y_east", "z_down",
+    ];
+    pub const U: usize = 0;
+    pub const V: usize = 1;
+    pub const W: usize = 2;
+    pub const P: usize = 3;
+    pub const Q: usize = 4;
+    pub const R: usize = 5;
+    pub const PHI: usize = 6;
+    pub const THETA: usize = 7;
+    pub const PSI: usize = 8;
+    pub const NORTH: usize = 9;
+    pub const EAST: usize = 10;
+    pub const DOWN: usize = 11;
+
+    /// Engine state layout: rotor speed Omega (rad/s), fuel flow chi_f, engine torque Q_e (N m).
+    pub const ENGINE_NAMES: [&str; 3] = ["omega", "chi_f", "q_e"];
+    pub const OMEGA: usize = 0;
+
+    /// The full vehicle state in flat form.
+    #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+    pub struct FlightState {
+        pub body: [f64; 12],
+        pub rotor: RotorState,
+        pub engine: [f64; 3],
+    }
+
+    /// Pilot controls (percent of travel) and the morphing input.
+    #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+    pub struct Inputs {
+        pub lateral_pct: f64,
+        pub longitudinal_pct: f64,
+        pub collective_pct: f64,
+        pub pedal_pct: f64,
+        pub throttle_pct: f64,
+        pub radius_m: f64,
+    }
+
+    impl Inputs {
+        /// `[lateral, longitudinal, collective, pedal, throttle]`, %.
+        pub fn sticks(&self) -> [f64; 5] {
+            [
+                self.lateral_pct,
+                self.longitudinal_pct,
+                self.collective_pct,
+                self.pedal_pct,
+                self.throttle_pct,
+            ]
+        }
+
+        pub fn with_sticks(mut self, s: &[f64; 5]) -> Self {
+            self.lateral_pct = s[0];
+            self.longitudinal_pct = s[1];
+            self.collective_pct = s[2];
+            self.pedal_pct = s[3];
+            self.throttle_pct = s[4];
+            self
+        }
+    }
+
+    /// Atmosphere of the trim point.
+    #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+    pub struct Atmosphere {
+        pub altitude_m: f64,
+        pub temperature_offset_k: f64,
+    }
+
+    /// Body accelerations the rotor's hub-motion terms use; held at their steady values.
+    #[derive(Debug, Clone, Copy, PartialEq, Default)]
+    pub struct HubAcceleration {
+        pub omega_dot_body_rad_per_s2: Vec3,
+        pub specific_force_body_m_per_s2: Vec3,
+    }
+
+    /// Quantities reported with a trim point (averaged over a revolution).
+    #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+    pub struct Observed {
+        pub theta0_rad: f64,
+        pub theta1s_rad: f64,
+        pub theta1c_rad: f64,
+        pub theta0_tr_rad: f64,
+        pub thrust_n: f64,
+        pub torque_nm: f64,
+        pub power_induced_w: f64,
+        pub power_profile_w: f64,
+        pub power_total_w: f64,
+        pub tail_thrust_n: f64,
+        pub tail_power_w: f64,
+        /// True if the model clamped the radius input at any sample.
+        pub radius_clamped: bool,
+    }
+
+    impl Observed {
+        /// Adds `w * o` (the flags are or-ed).
+        pub fn accumulate(&mut self, o: &Observed, w: f64) {
+            self.theta0_rad += w * o.theta0_rad;
+            self.theta1s_rad += w * o.theta1s_rad;
+            self.theta1c_rad += w * o.theta1c_rad;
+            self.theta0_tr_rad += w * o.theta0_tr_rad;
+            self.thrust_n += w * o.thrust_n;
+            self.torque_nm += w * o.torque_nm;
+            self.power_induced_w += w * o.power_induced_w;
+            self.power_profile_w += w * o.power_profile_w;
+            self.power_total_w += w * o.power_total_w;
+            self.tail_thrust_n += w * o.tail_thrust_n;
+            self.tail_power_w += w * o.tail_power_w;
+            self.radius_clamped |= o.radius_clamped;
+        }
+    }
+
+    /// A flight model that can be trimmed and linearised.
+    pub trait FlightModel {
+        /// dx/dt and the observed quantities at (x, u); pure.
+        fn derivatives(
+            &self,
+            x: &FlightState,
+            u: &Inputs,
+            atmosphere: &Atmosphere,
+            acceleration: &HubAcceleration,
+        ) -> (FlightState, Observed);
+
+        /// Rotor speed at which the vehicle is trimmed, rad/s.
+        fn nominal_rotor_speed_rad_per_s(&self) -> f64;
+
+        /// Starting guess of the engine states (at nominal rotor speed) and the throttle, %.
+        fn engine_guess(&self) -> ([f64; 3], f64);
+
+        /// Gravitational acceleration the model uses, m/s^2.
+        fn gravity_m_per_s2(&self) -> f64 {
+            crate::units::G0_M_PER_S2
+        }
+
+        /// Scalar descriptions of the configuration for the operating point (SI keys).
+        fn describe(&self) -> Vec<(String, f64)> {
+            Vec::new()
+        }
+    }
+}
+
+pub mod condition {
+    //! The rigid-body state of a steady flight condition: velocities from airspeed, flight-path
+    //! angle and sideslip; rates from the turn rate (steady coordinated-or-not turn, Euler rates
+    //! phi_dot = theta_dot = 0).
+
+    use crate::Vec3;
+
+    use super::model::*;
+
+    /// Angle of attack for which the velocity (airspeed V, sideslip beta) at attitude (phi, theta)
+    /// climbs at flight-path angle gamma:
+    /// `sin gamma = cos beta (sin theta cos alpha - cos phi cos theta sin alpha) - sin beta sin phi cos theta`.
+    /// Returns `None` if no such alpha exists.
+    pub fn angle_of_attack_rad(gamma: f64, beta: f64, phi: f64, theta: f64) -> Option<f64> {
+        let k = (gamma.sin() + beta.sin() * phi.sin() * theta.cos()) / beta.cos();
+        let (a, b) = (theta.sin(), phi.cos() * theta.cos());
+        let r = a.hypot(b);
+        if r == 0.0 || (k / r).abs() > 1.0 {
+            return None;
+        }
+        Some((k / r).acos() - b.atan2(a))
+    }
+
+    /// Body state of the condition (position: north = east = 0, down = -altitude).
+    #[allow(clippy::too_many_arguments)]
+    pub fn body_state(
+        airspeed_m_per_s: f64,
+        gamma_rad: f64,
+        beta_rad: f64,
+        phi_rad: f64,
+        theta_rad: f64,
+        heading_rad: f64,
+        turn_rate_rad_per_s: f64,
+        altitude_m: f64,
+    ) -> Option<[f64; 12]> {
+        let mut b = [0.0; 12];
+        if airspeed_m_per_s > 0.0 {
+            let alpha = angle_of_attack_rad(gamma_rad, beta_rad, phi_rad, theta_rad)?;
+            b[U] = airspeed_m_per_s * alpha.cos() * beta_rad.cos();
+            b[V] = airspeed_m_per_s * beta_rad.sin();
+            b[W] = airspeed_m_per_s * alpha.sin() * beta_rad.cos();
+        }
+        let (sf, cf) = phi_rad.sin_cos();
+        let (st, ct) = theta_rad.sin_cos();
+        b[P] = -turn_rate_rad_per_s * st;
+        b[Q] = turn_rate_rad_per_s * sf * ct;
+        b[R] = turn_rate_rad_per_s * cf * ct;
+        b[PHI] = phi_rad;
+        b[THETA] = theta_rad;
+        b[PSI] = heading_rad;
+        b[DOWN] = -altitude_m;
+        Some(b)
+    }
+
+    /// Steady hub accelerations: no angular acceleration; specific force = omega x V - g (body).
+    pub fn steady_acceleration(body: &[f64; 12], g_m_per_s2: f64) -> HubAcceleration {
+        let v = Vec3::new(body[U], body[V], body[W]);
+        let w = Vec3::new(body[P], body[Q], body[R]);
+        let (sf, cf) = body[PHI].sin_cos();
+        let (st, ct) = body[THETA].sin_cos();
+        let g_body = g_m_per_s2 * Vec3::new(-st, sf * ct, cf * ct);
+        HubAcceleration {
+            omega_dot_body_rad_per_s2: Vec3::zeros(),
+            specific_force_body_m_per_s2: w.cross(&v) - g_body,
+        }
+    }
+}
+
+pub mod periodic {
+    //! The rotor's periodic steady state with the body (and rotor speed) frozen: fixed-step RK4
+    //! on the rotor states (azimuth, flap, inflow), revolution by revolution, until the state at
+    //! psi = 0 repeats; then revolution averages of the body and engine derivatives.
+
+    use crate::rotor::RotorState;
+
+    use super::model::*;
+
+    /// Settings of the periodic solution.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct PeriodicOptions {
+        pub steps_per_revolution: usize,
+        pub max_revolutions: usize,
+        /// Largest change over a revolution of any blade angle (rad), blade rate / Omega (rad)
+        /// and inflow state (-) for the orbit to count as periodic.
+        pub tolerance: f64,
+    }
+
+    impl Default for PeriodicOptions {
+        fn default() -> Self {
+            Self {
+                steps_per_revolution: 72,
+                max_revolutions: 60,
+                tolerance: 1e-7,
+            }
+        }
+    }
+
+    /// A converged (or not) periodic orbit and its averages.
+    #[derive(Debug, Clone, PartialEq)]
+    pub struct Orbit {
+        /// State at psi = 0 at the start of the last revolution.
+        pub start: FlightState,
+        /// Revolution averages of the body and engine derivatives.
+        pub body_dot: [f64; 12],
+        pub engine_dot: [f64; 3],
+        pub observed: Observed,
+        pub revolutions: usize,
+        /// Change over the last revolution (the periodicity measure).
+        pub defect: f64,
+        pub periodic: bool,
+    }
+
+    fn axpy(x: &RotorState, k: &RotorState, h: f64) -> RotorState {
+        let mut y = *x;
+        y.psi += h * k.psi;
+        for i in 0..4 {
+            y.beta[i] += h * k.beta[i];
+            y.beta_dot[i] += h * k.beta_dot[i];
+        }
+        for i in 0..3 {
+            y.lambda[i] += h * k.lambda[i];
+        }
+        y
+    }
+
+    fn defect(a: &RotorState, b: &RotorState, omega: f64) -> f64 {
+        let mut d: f64 = 0.0;
+        for i in 0..4 {
+            d = d.max((a.beta[i] - b.beta[i]).abs());
+            d = d.max((a.beta_dot[i] - b.beta_dot[i]).abs() / omega);
+        }
+        for i in 0..3 {
+            d = d.max((a.lambda[i] - b.lambda[i]).abs());
+        }
+        d
+    }
+
+    /// One RK4 step of the rotor states only; returns the first-stage derivative and outputs.
+    pub fn rotor_step<M: FlightModel>(
+        model: &M,
+        x: &mut FlightState,
+        u: &Inputs,
+        atm: &Atmosphere,
+        acc: &HubAcceleration,
+        dt: f64,
+    ) -> (FlightState, Observed) {
+        let stage = |r: RotorState| {
+            let mut s = *x;
+            s.rotor = r;
+            model.derivatives(&s, u, atm, acc)
+        };
+        let (k1, obs) = stage(x.rotor);
+        let (k2, _) = stage(axpy(&x.rotor, &k1.rotor, 0.5 * dt));
+        let (k3, _) = stage(axpy(&x.rotor, &k2.rotor, 0.5 * dt));
+        let (k4, _) = stage(axpy(&x.rotor, &k3.rotor, dt));
+        let mut r = x.rotor;
+        r = axpy(&r, &k1.rotor, dt / 6.0);
+        r = axpy(&r, &k2.rotor, dt / 3.0);
+        r = axpy(&r, &k3.rotor, dt / 3.0);
+        r = axpy(&r, &k4.rotor, dt / 6.0);
+        x.rotor = r;
+        (k1, obs)
+    }
+
+    /// Integrates from `x` (its rotor azimuth is reset to 0) to the periodic steady state.
+    pub fn solve<M: FlightModel>(
+        model: &M,
+        x: &FlightState,
+        u: &Inputs,
+        atm: &Atmosphere,
+        acc: &HubAcceleration,
+        opts: &PeriodicOptions,
+    ) -> Orbit {
+        let omega = x.engine[OMEGA];
+        let n = opts.steps_per_revolution;
+        let dpsi = 2.0 * std::f64::consts::PI / n as f64;
+        let dt = dpsi / omega;
+        let mut s = *x;
+        s.rotor.psi = 0.0;
+        let mut orbit = Orbit {
+            start: s,
+            body_dot: [0.0; 12],
+            engine_dot: [0.0; 3],
+            observed: Observed::default(),
+            revolutions: 0,
+            defect: f64::INFINITY,
+            periodic: false,
+        };
+        let w = 1.0 / n as f64;
+        for rev in 1..=opts.max_revolutions {
+            let start = s;
+            let mut body_dot = [0.0; 12];
+            let mut engine_dot = [0.0; 3];
+            let mut observed = Observed::default();
+            for j in 0..n {
+                let (k1, obs) = rotor_step(model, &mut s, u, atm, acc, dt);
+                // Snap the azimuth to the grid so it does not drift over many revolutions.
+                s.rotor.psi = ((j + 1) % n) as f64 * dpsi;
+                for (acc, k) in body_dot.iter_mut().zip(&k1.body) {
+                    *acc += w * k;
+                }
+                for (acc, k) in engine_dot.iter_mut().zip(&k1.engine) {
+                    *acc += w * k;
+                }
+                observed.accumulate(&obs, w);
+            }
+            let d = defect(&start.rotor, &s.rotor, omega);
+            orbit = Orbit {
+                start,
+                body_dot,
+                engine_dot,
+                observed,
+                revolutions: rev,
+                defect: d,
+                periodic: d < opts.tolerance,
+            };
+            if orbit.periodic || !d.is_finite() {
+                break;
+            }
+        }
+        orbit
+    }
+
+    /// `count` equally spaced states of one revolution from a periodic start state (psi = 0).
+    pub fn samples<M: FlightModel>(
+        model: &M,
+        start: &FlightState,
+        u: &Inputs,
+        atm: &Atmosphere,
+        acc: &HubAcceleration,
+        steps_per_revolution: usize,
+        count: usize,
+    ) -> Vec<FlightState> {
+        let steps_per_sample = (steps_per_revolution / count).max(1);
+        let n = steps_per_sample * count;
+        let dpsi = 2.0 * std::f64::consts::PI / n as f64;
+        let dt = dpsi / start.engine[OMEGA];
+        let mut s = *start;
+        s.rotor.psi = 0.0;
+        let mut out = Vec::with_capacity(count);
+        for j in 0..n {
+            if j % steps_per_sample == 0 {
+                out.push(s);
+            }
+            rotor_step(model, &mut s, u, atm, acc, dt);
+            s.rotor.psi = ((j + 1) % n) as f64 * dpsi;
+        }
+        out
+    }
+}
+
+use serde::{Deserialize, Serialize};
+
+use self::model::{Atmosphere, FlightModel, FlightState, Inputs, Observed};
+use self::newton::{NewtonOptions, Outcome};
+use self::periodic::{Orbit, PeriodicOptions};
+
+/// How the lateral degree of freedom is fixed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum LateralConstraint {
+    /// Sideslip given; the bank angle phi is an unknown.
+    Sideslip { sideslip_rad: f64 },
+    /// Bank angle zero; the sideslip is an unknown (below `min_airspeed_for_zero_bank_m_per_s`
+    /// sideslip is meaningless and the trim uses zero sideslip instead, saying so).
+    ZeroBank,
+}
+
+/// A steady flight condition to trim for. The vehicle configuration (gross weight, CG) is
+/// the model's: build the model from the configuration wanted.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TrimRequest {
+    /// True airspeed along the flight path, m/s.
+    pub airspeed_m_per_s: f64,
+    /// Climb angle of the air-relative velocity, rad (positive up).
+    pub flight_path_angle_rad: f64,
+    pub lateral: LateralConstraint,
+    pub heading_rad: f64,
+    /// Steady turn rate (Euler psi_dot), rad/s; 0 for straight flight.
+    pub turn_rate_rad_per_s: f64,
+    pub altitude_m: f64,
+    pub temperature_offset_k: f64,
+    pub radius_m: f64,
+}
+
+impl TrimRequest {
+    /// Straight and level flight at zero sideslip.
+    pub fn level(airspeed_m_per_s: f64, altitude_m: f64, radius_m: f64) -> Self {
+        Self {
+            airspeed_m_per_s,
+            flight_path_angle_rad: 0.0,
+            lateral: LateralConstraint::Sideslip { sideslip_rad: 0.0 },
+            heading_rad: 0.0,
+            turn_rate_rad_per_s: 0.0,
+            altitude_m,
+            temperature_offset_k: 0.0,
+            radius_m,
+        }
+    }
+}
+
+/// Settings of [`trim`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrimOptions {
+    pub periodic: PeriodicOptions,
+    pub max_iterations: usize,
+    /// Convergence: every revolution-averaged linear acceleration below this, m/s^2 ...
+    pub linear_tolerance_m_per_s2: f64,
+    /// ... and every angular acceleration below this, rad/s^2.
+    pub angular_tolerance_rad_per_s2: f64,
+    /// Engine equilibrium: each engine state's rate below this fraction of its value per second.
+    pub engine_relative_tolerance_per_s: f64,
+    pub min_airspeed_for_zero_bank_m_per_s: f64,
+    /// Starting guess: sticks (lat, long, coll, ped, %) and attitudes / sideslip (rad).
+    pub initial_sticks_pct: [f64; 4],
+    pub initial_phi_or_beta_rad: f64,
+    pub initial_theta_rad: f64,
+}
+
+impl Default for TrimOptions {
+    fn default() -> Self {
+        Self {
+            periodic: PeriodicOptions::default(),
+            max_iterations: 30,
+            linear_tolerance_m_per_s2: 1e-3,
+            angular_tolerance_rad_per_s2: 1e-3,
+            engine_relative_tolerance_per_s: 1e-5,
+            min_airspeed_for_zero_bank_m_per_s: 5.0,
+            initial_sticks_pct: [50.0, 50.0, 50.0, 50.0],
+            initial_phi_or_beta_rad: 0.0,
+            initial_theta_rad: 0.0,
+        }
+    }
+}
+
+/// A trimmed (or failed) flight condition.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrimResult {
+    pub request: TrimRequest,
+    /// Sticks and throttle at trim, %, with the radius.
+    pub inputs: Inputs,
+    pub phi_rad: f64,
+    pub theta_rad: f64,
+    pub sideslip_rad: f64,
+    /// The full state with the rotor on its periodic orbit at psi = 0.
+    pub state: FlightState,
+    /// Revolution-averaged [u_dot v_dot w_dot (m/s^2), p_dot q_dot r_dot (rad/s^2),
+    /// Omega_dot (rad/s^2), chi_f_dot, Q_e_dot (per s)].
+    pub residual: [f64; 9],
+    /// Revolution averages of the observed quantities.
+    pub observed: Observed,
+    pub iterations: usize,
+    /// Rotor revolutions of the last periodic solution and its defect.
+    pub rotor_revolutions: usize,
+    pub rotor_defect: f64,
+    pub converged: bool,
+    /// Why it did not converge, or notes (e.g. zero-bank request in hover).
+    pub message: String,
+}
+
+/// Errors of the trim that are not a failure to converge (which is reported in the result).
+#[derive(Debug, thiserror::Error)]
+pub enum TrimError {
+    #[error("invalid trim request: {0}")]
+    InvalidRequest(String),
+    #[error("trim did not converge: {0}")]
+    NotConverged(String),
+}
+
+impl TrimResult {
+    /// The result, or the reason it is not a trim.
+    pub fn ensure_converged(&self) -> Result<&Self, TrimError> {
+        if self.converged {
+            Ok(self)
+        } else {
+            Err(TrimError::NotConverged(self.message.clone()))
+        }
+    }
+}
+
+/// Unknowns of the rigid-body stage: [lat, long, coll, ped, phi or beta, theta].
+struct Setup<'a, M: FlightModel> {
+    model: &'a M,
+    req: &'a TrimRequest,
+    atm: Atmosphere,
+    zero_bank: bool,
+    sideslip_rad: f64,
+}
+
+impl<M: FlightModel> Setup<'_, M> {
+    /// (phi, theta, beta) for the unknown vector.
+    fn attitude(&self, x: &[f64]) -> (f64, f64, f64) {
+        if self.zero_bank {
+            (0.0, x[5], x[4])
+        } else {
+            (x[4], x[5], self.sideslip_rad)
+        }
+    }
+
+    fn state(&self, x: &[f64], base: &FlightState) -> Result<FlightState, String> {
+        let (phi, theta, beta) = self.attitude(x);
+        let r = self.req;
+        let body = condition::body_state(
+            r.airspeed_m_per_s,
+            r.flight_path_angle_rad,
+            beta,
+            phi,
+            theta,
+            r.heading_rad,
+            r.turn_rate_rad_per_s,
+            r.altitude_m,
+        )
+        .ok_or_else(|| {
+            format!(
+                "no angle of attack gives flight-path angle {:.2} deg at phi {:.2}, theta {:.2} deg",
+                r.flight_path_angle_rad.to_degrees(),
+                phi.to_degrees(),
+                theta.to_degrees()
+            )
+        })?;
+        let mut s = *base;
+        s.body = body;
+        Ok(s)
+    }
+
+    fn orbit(
+        &self,
+        x: &[f64],
+        base: &FlightState,
+        inputs: &Inputs,
+        opts: &PeriodicOptions,
+    ) -> Result<Orbit, String> {
+        let s = self.state(x, base)?;
+        let acc = condition::steady_acceleration(&s.body, self.model.gravity_m_per_s2());
+        let u = Inputs {
+            lateral_pct: x[0],
+            longitudinal_pct: x[1],
+            collective_pct: x[2],
+            pedal_pct: x[3],
+            ..*inputs
+        };
+        Ok(periodic::solve(self.model, &s, &u, &self.atm, &acc, opts))
+    }
+}
+
+/// Trims `model` for `req`: Newton on the revolution-averaged body accelerations over
+/// (lat, long, coll, ped, phi or beta, theta), the rotor on its periodic orbit at each evaluation;
+/// then the engine states and throttle for equilibrium at nominal rotor speed; repeated until
+/// both hold. Non-convergence is reported in the result (`converged = false`, `message`).
+pub fn trim<M: FlightModel>(
+    model: &M,
+    req: &TrimRequest,
+    opts: &TrimOptions,
+) -> Result<TrimResult, TrimError> {
+    if req.airspeed_m_per_s.is_nan()
+        || req.airspeed_m_per_s < 0.0
+        || !req.airspeed_m_per_s.is_finite()
+    {
+        return Err(TrimError::InvalidRequest(format!(
+            "airspeed {} m/s",
+            req.airspeed_m_per_s
+        )));
+    }
+    if req.radius_m.is_nan() || req.radius_m <= 0.0 {
+        return Err(TrimError::InvalidRequest(format!(
+            "radius {} m",
+            req.radius_m
+        )));
+    }
+    let mut message = String::new();
+    let (zero_bank, sideslip_rad) = match req.lateral {
+        LateralConstraint::Sideslip { sideslip_rad } => (false, sideslip_rad),
+        LateralConstraint::ZeroBank
+            if req.airspeed_m_per_s < opts.min_airspeed_for_zero_bank_m_per_s =>
+        {
+            message
+                .push_str("zero bank requested at low speed: trimmed at zero sideslip instead; ");
+            (false, 0.0)
+        }
+        LateralConstraint::ZeroBank => (true, 0.0),
+    };
+    let setup = Setup {
+        model,
+        req,
+        atm: Atmosphere {
+            altitude_m: req.altitude_m,
+            temperature_offset_k: req.temperature_offset_k,
+        },
+        zero_bank,
+        sideslip_rad,
+    };
+    let omega = model.nominal_rotor_speed_rad_per_s();
+    let (engine_guess, throttle_guess) = model.engine_guess();
+    let mut base = FlightState {
+        engine: engine_guess,
+        ..FlightState::default()
+    };
+    base.engine[model::OMEGA] = omega;
+    let mut inputs = Inputs {
+        lateral_pct: opts.initial_sticks_pct[0],
+        longitudinal_pct: opts.initial_sticks_pct[1],
+        collective_pct: opts.initial_sticks_pct[2],
+        pedal_pct: opts.initial_sticks_pct[3],
+        throttle_pct: throttle_guess,
+        radius_m: req.radius_m,
+    };
+    let mut x = vec![
+        inputs.lateral_pct,
+        inputs.longitudinal_pct,
+        inputs.collective_pct,
+        inputs.pedal_pct,
+        opts.initial_phi_or_beta_rad,
+        opts.initial_theta_rad,
+    ];
+    let body_opts = NewtonOptions {
+        max_iterations: opts.max_iterations,
+        tolerance: 1.0,
+        jacobian_step: vec![0.1, 0.1, 0.1, 0.1, 1e-3, 1e-3],
+        max_step: vec![10.0, 10.0, 10.0, 10.0, 0.1, 0.1],
+        residual_scale: vec![
+            opts.linear_tolerance_m_per_s2,
+            opts.linear_tolerance_m_per_s2,
+            opts.linear_tolerance_m_per_s2,
+            opts.angular_tolerance_rad_per_s2,
+            opts.angular_tolerance_rad_per_s2,
+            opts.angular_tolerance_rad_per_s2,
+        ],
+        lower: vec![0.0, 0.0, 0.0, 0.0, -1.0, -1.0],
+        upper: vec![100.0, 100.0, 100.0, 100.0, 1.0, 1.0],
+        line_search_halvings: 6,
+    };
+    let mut iterations = 0;
+    let mut last: Option<(Orbit, newton::NewtonReport)> = None;
+    // The engine does not act on the body with the rotor speed frozen, but its torque reaction
+    // might in a given model: alternate the two stages until both hold (normally twice).
+    for _outer in 0..3 {
+        // Warm start: each evaluation begins from the last periodic rotor state.
+        let warm = std::cell::RefCell::new(base);
+        let mut fail: Option<String> = None;
+        let body = |xv: &[f64], r: &mut [f64]| -> Result<(), String> {
+            let start = *warm.borrow();
+            let orbit = setup.orbit(xv, &start, &inputs, &opts.periodic)?;
+            if orbit.start.rotor.beta.iter().all(|b| b.is_finite()) {
+                warm.borrow_mut().rotor = orbit.start.rotor;
+            }
+            r.copy_from_slice(&orbit.body_dot[..6]);
+            if !orbit.periodic {
+                fail.get_or_insert_with(|| {
+                    format!(
+                        "rotor not periodic after {} revolutions (defect {:.2e})",
+                        orbit.revolutions, orbit.defect
+                    )
+                });
+            }
+            Ok(())
+        };
+        let rep = newton::solve(body, &x, &body_opts).map_err(TrimError::InvalidRequest)?;
+        iterations += rep.iterations;
+        x.clone_from(&rep.x);
+        base = *warm.borrow();
+        inputs.lateral_pct = x[0];
+        inputs.longitudinal_pct = x[1];
+        inputs.collective_pct = x[2];
+        inputs.pedal_pct = x[3];
+
+        // Engine stage on the fixed orbit: unknowns [throttle, chi_f, Q_e].
+        let orbit = setup
+            .orbit(&x, &base, &inputs, &opts.periodic)
+            .map_err(TrimError::InvalidRequest)?;
+        let samples = periodic::samples(
+            model,
+            &orbit.start,
+            &inputs,
+            &setup.atm,
+            &condition::steady_acceleration(&orbit.start.body, model.gravity_m_per_s2()),
+            opts.periodic.steps_per_revolution,
+            opts.periodic.steps_per_revolution,
+        );
+        let acc = condition::steady_acceleration(&orbit.start.body, model.gravity_m_per_s2());
+        let scale: Vec<f64> = (0..3)
+            .map(|i| opts.engine_relative_tolerance_per_s * base.engine[i].abs().max(1e-3))
+            .collect();
+        let engine = |e: &[f64], r: &mut [f64]| -> Result<(), String> {
+            let u = Inputs {
+                throttle_pct: e[0],
+                ..inputs
+            };
+            r.fill(0.0);
+            let w = 1.0 / samples.len() as f64;
+            for s in &samples {
+                let mut s = *s;
+                s.engine[1] = e[1];
+                s.engine[2] = e[2];
+                let (d, _) = model.derivatives(&s, &u, &setup.atm, &acc);
+                for (ri, di) in r.iter_mut().zip(&d.engine) {
+                    *ri += w * di;
+                }
+            }
+            Ok(())
+        };
+        let e0 = [inputs.throttle_pct, base.engine[1], base.engine[2]];
+        let engine_opts = NewtonOptions {
+            max_iterations: 20,
+            tolerance: 1.0,
+            jacobian_step: vec![
+                0.05,
+                1e-4 * e0[1].abs().max(1e-3),
+                1e-4 * e0[2].abs().max(1e-3),
+            ],
+            max_step: vec![
+                20.0,
+                0.5 * e0[1].abs().max(1e-3),
+                0.5 * e0[2].abs().max(1.0),
+            ],
+            residual_scale: scale,
+            lower: vec![0.0, f64::NEG_INFINITY, f64::NEG_INFINITY],
+            upper: vec![100.0, f64::INFINITY, f64::INFINITY],
+            line_search_halvings: 6,
+        };
+        let erep = newton::solve(engine, &e0, &engine_opts).map_err(TrimError::InvalidRequest)?;
+        inputs.throttle_pct = erep.x[0];
+        base.engine[1] = erep.x[1];
+        base.engine[2] = erep.x[2];
+        if !erep.converged() {
+            message.push_str(&format!(
+                "engine equilibrium not found ({:?}); ",
+                erep.outcome
+            ));
+        }
+
+        // Final evaluation with everything in place.
+        let orbit = setup
+            .orbit(&x, &base, &inputs, &opts.periodic)
+            .map_err(TrimError::InvalidRequest)?;
+        let body_ok = (0..6).all(|i| (orbit.body_dot[i] / body_opts.residual_scale[i]).abs() < 1.0);
+        let engine_ok = erep.converged();
+        let mut rep = rep;
+        if let Some(f) = fail.take() {
+            if !orbit.periodic {
+                message.push_str(&f);
+                message.push_str("; ");
+            }
+        }
+        rep.outcome = if body_ok {
+            Outcome::Converged
+        } else {
+            rep.outcome
+        };
+        last = Some((orbit, rep));
+        if body_ok && engine_ok {
+            break;
+        }
+    }
+    let (orbit, rep) = last.expect("the outer loop runs at least once");
+    let (phi, theta, beta) = setup.attitude(&x);
+    let mut residual = [0.0; 9];
+    residual[..6].copy_from_slice(&orbit.body_dot[..6]);
+    residual[6..].copy_from_slice(&orbit.engine_dot);
+    let body_ok = rep.outcome == Outcome::Converged;
+    let engine_ok = (0..3).all(|i| {
+        orbit.engine_dot[i].abs()
+            < opts.engine_relative_tolerance_per_s * orbit.start.engine[i].abs().max(1e-3)
+    });
+    let converged = body_ok && engine_ok && orbit.periodic;
+    if !body_ok {
+        message.push_str(&format!(
+            "rigid-body accelerations not zeroed ({:?} after {} iterations, largest scaled residual {:.3e}); ",
+            rep.outcome, iterations, rep.scaled_norm
+        ));
+    }
+    if !orbit.periodic {
+        message.push_str(&format!(
+            "rotor orbit not periodic (defect {:.2e}); ",
+            orbit.defect
+        ));
+    }
+    if !engine_ok {
+        message.push_str("engine not in equilibrium; ");
+    }
+    let mut state = orbit.start;
+    state.rotor.psi = 0.0;
+    Ok(TrimResult {
+        request: *req,
+        inputs,
+        phi_rad: phi,
+        theta_rad: theta,
+        sideslip_rad: beta,
+        state,
+        residual,
+        observed: orbit.observed,
+        iterations,
+        rotor_revolutions: orbit.revolutions,
+        rotor_defect: orbit.defect,
+        converged,
+        message: message.trim_end_matches("; ").to_string(),
+    })
 }
