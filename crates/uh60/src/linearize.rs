@@ -331,7 +331,7 @@ fn state_steps(x0: &[f64; 26]) -> [f64; 26] {
 
 /// Linearises `model` about a converged trim point: revolution-averaged Jacobians in
 /// multi-blade coordinates, the 8-state reduction, and the full model's modes.
-pub fn linearize<M: FlightModel>(
+pub fn linearize<M: FlightModel + ?Sized>(
     model: &M,
     trim: &TrimResult,
     opts: &LinearizeOptions,

@@ -459,7 +459,7 @@ pub mod periodic {
     }
 
     /// One RK4 step of the rotor states only; returns the first-stage derivative and outputs.
-    pub fn rotor_step<M: FlightModel>(
+    pub fn rotor_step<M: FlightModel + ?Sized>(
         model: &M,
         x: &mut FlightState,
         u: &Inputs,
@@ -486,7 +486,7 @@ pub mod periodic {
     }
 
     /// Integrates from `x` (its rotor azimuth is reset to 0) to the periodic steady state.
-    pub fn solve<M: FlightModel>(
+    pub fn solve<M: FlightModel + ?Sized>(
         model: &M,
         x: &FlightState,
         u: &Inputs,
@@ -545,7 +545,7 @@ pub mod periodic {
     }
 
     /// `count` equally spaced states of one revolution from a periodic start state (psi = 0).
-    pub fn samples<M: FlightModel>(
+    pub fn samples<M: FlightModel + ?Sized>(
         model: &M,
         start: &FlightState,
         u: &Inputs,
@@ -701,7 +701,7 @@ impl TrimResult {
 }
 
 /// Unknowns of the rigid-body stage: [lat, long, coll, ped, phi or beta, theta].
-struct Setup<'a, M: FlightModel> {
+struct Setup<'a, M: FlightModel + ?Sized> {
     model: &'a M,
     req: &'a TrimRequest,
     atm: Atmosphere,
@@ -709,7 +709,7 @@ struct Setup<'a, M: FlightModel> {
     sideslip_rad: f64,
 }
 
-impl<M: FlightModel> Setup<'_, M> {
+impl<M: FlightModel + ?Sized> Setup<'_, M> {
     /// (phi, theta, beta) for the unknown vector.
     fn attitude(&self, x: &[f64]) -> (f64, f64, f64) {
         if self.zero_bank {
@@ -769,7 +769,7 @@ impl<M: FlightModel> Setup<'_, M> {
 /// (lat, long, coll, ped, phi or beta, theta), the rotor on its periodic orbit at each evaluation;
 /// then the engine states and throttle for equilibrium at nominal rotor speed; repeated until
 /// both hold. Non-convergence is reported in the result (`converged = false`, `message`).
-pub fn trim<M: FlightModel>(
+pub fn trim<M: FlightModel + ?Sized>(
     model: &M,
     req: &TrimRequest,
     opts: &TrimOptions,
