@@ -281,8 +281,15 @@ pub fn linear_derivative(x: &FlightState, x_dot: &FlightState) -> [f64; 26] {
     v
 }
 
-/// The outputs of [`OUTPUT_NAMES`] from a state, its derivative and the model's observations.
-pub fn outputs(x: &FlightState, x_dot: &FlightState, o: &Observed, y: &mut [f64]) {
+/// The outputs of [`OUTPUT_NAMES`] from a state, its derivative and the model's observations;
+/// the altitude is that of the NED origin (`reference_altitude_m`) minus `down`.
+pub fn outputs(
+    x: &FlightState,
+    x_dot: &FlightState,
+    o: &Observed,
+    reference_altitude_m: f64,
+    y: &mut [f64],
+) {
     let (sp, cp) = x.body[PSI].sin_cos();
     let (n_dot, e_dot) = (x_dot.body[NORTH], x_dot.body[EAST]);
     let b = &x.body;
@@ -293,7 +300,7 @@ pub fn outputs(x: &FlightState, x_dot: &FlightState, o: &Observed, y: &mut [f64]
         b[5],
         cp * n_dot + sp * e_dot,
         -sp * n_dot + cp * e_dot,
-        -b[DOWN],
+        reference_altitude_m - b[DOWN],
         b[PSI],
         b[3],
         b[4],
@@ -383,7 +390,7 @@ pub fn linearize<M: FlightModel + ?Sized>(
             };
             let (dx, obs) = model.derivatives(&x, &inputs, &atm, &acc);
             xd.copy_from_slice(&linear_derivative(&x, &dx));
-            outputs(&x, &dx, &obs, y);
+            outputs(&x, &dx, &obs, atm.altitude_m, y);
             Ok(())
         };
     let jac = jacobian::averaged(&p, &u_ref, |j, x| x.copy_from_slice(&linear_orbit[j]), f)?;
@@ -395,7 +402,7 @@ pub fn linearize<M: FlightModel + ?Sized>(
     let w = 1.0 / orbit.len() as f64;
     for (x, xl) in orbit.iter().zip(&linear_orbit) {
         let (dx, obs) = model.derivatives(x, &trim.inputs, &atm, &acc);
-        outputs(x, &dx, &obs, &mut y);
+        outputs(x, &dx, &obs, atm.altitude_m, &mut y);
         for i in 0..26 {
             state_trim[i] += w * xl[i];
         }

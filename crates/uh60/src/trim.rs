@@ -270,6 +270,8 @@ pub mod model {
         pub power_total_w: f64,
         pub tail_thrust_n: f64,
         pub tail_power_w: f64,
+        /// Shaft power the drive train demands (main + tail rotor + accessories), W.
+        pub load_power_w: f64,
         /// True if the model clamped the radius input at any sample.
         pub radius_clamped: bool,
     }
@@ -288,6 +290,7 @@ pub mod model {
             self.power_total_w += w * o.power_total_w;
             self.tail_thrust_n += w * o.tail_thrust_n;
             self.tail_power_w += w * o.tail_power_w;
+            self.load_power_w += w * o.load_power_w;
             self.radius_clamped |= o.radius_clamped;
         }
     }
@@ -308,6 +311,13 @@ pub mod model {
 
         /// Starting guess of the engine states (at nominal rotor speed) and the throttle, %.
         fn engine_guess(&self) -> ([f64; 3], f64);
+
+        /// Engine states and throttle (%) expected at rotor speed `omega` delivering
+        /// `load_power_w`: the start of the engine-equilibrium iteration.
+        fn engine_for_load(&self, omega_rad_per_s: f64, load_power_w: f64) -> ([f64; 3], f64) {
+            let _ = (omega_rad_per_s, load_power_w);
+            self.engine_guess()
+        }
 
         /// Gravitational acceleration the model uses, m/s^2.
         fn gravity_m_per_s2(&self) -> f64 {
@@ -344,8 +354,7 @@ pub mod condition {
         Some((k / r).acos() - b.atan2(a))
     }
 
-    /// Body state of the condition (position: north = east = 0, down = -altitude).
-    #[allow(clippy::too_many_arguments)]
+    /// Body state of the condition (position: the NED origin, at the reference altitude).
     pub fn body_state(
         airspeed_m_per_s: f64,
         gamma_rad: f64,
@@ -354,7 +363,6 @@ pub mod condition {
         theta_rad: f64,
         heading_rad: f64,
         turn_rate_rad_per_s: f64,
-        altitude_m: f64,
     ) -> Option<[f64; 12]> {
         let mut b = [0.0; 12];
         if airspeed_m_per_s > 0.0 {
@@ -371,7 +379,9 @@ pub mod condition {
         b[PHI] = phi_rad;
         b[THETA] = theta_rad;
         b[PSI] = heading_rad;
-        b[DOWN] = -altitude_m;
+        // The NED origin is at the reference altitude (the vehicle's convention), so the trim
+        // point sits at down = 0 and the altitude travels in the atmosphere.
+        b[DOWN] = 0.0;
         Some(b)
     }
 
@@ -730,7 +740,6 @@ impl<M: FlightModel + ?Sized> Setup<'_, M> {
             theta,
             r.heading_rad,
             r.turn_rate_rad_per_s,
-            r.altitude_m,
         )
         .ok_or_else(|| {
             format!(
@@ -899,8 +908,10 @@ pub fn trim<M: FlightModel + ?Sized>(
             opts.periodic.steps_per_revolution,
         );
         let acc = condition::steady_acceleration(&orbit.start.body, model.gravity_m_per_s2());
+        let (mut e_guess, tht_guess) = model.engine_for_load(omega, orbit.observed.load_power_w);
+        e_guess[model::OMEGA] = omega;
         let scale: Vec<f64> = (0..3)
-            .map(|i| opts.engine_relative_tolerance_per_s * base.engine[i].abs().max(1e-3))
+            .map(|i| opts.engine_relative_tolerance_per_s * e_guess[i].abs().max(1e-3))
             .collect();
         let engine = |e: &[f64], r: &mut [f64]| -> Result<(), String> {
             let u = Inputs {
@@ -920,7 +931,7 @@ pub fn trim<M: FlightModel + ?Sized>(
             }
             Ok(())
         };
-        let e0 = [inputs.throttle_pct, base.engine[1], base.engine[2]];
+        let e0 = [tht_guess, e_guess[1], e_guess[2]];
         let engine_opts = NewtonOptions {
             max_iterations: 20,
             tolerance: 1.0,
@@ -1016,4 +1027,149 @@ pub fn trim<M: FlightModel + ?Sized>(
         converged,
         message: message.trim_end_matches("; ").to_string(),
     })
+}
+
+mod vehicle_model {
+    //! The assembled vehicle as a [`FlightModel`]: conversions between the flat state and the
+    //! vehicle's own types; no physics here.
+
+    use super::model::{Atmosphere, FlightModel, FlightState, HubAcceleration, Inputs, Observed};
+    use crate::engine::EngineState;
+    use crate::rigid_body::BodyState;
+    use crate::vehicle::{AccelEstimate, Controls, Environment, RotorModel, Vehicle, VehicleState};
+    use crate::Vec3;
+
+    fn to_vehicle(x: &FlightState) -> VehicleState {
+        let b = &x.body;
+        VehicleState {
+            body: BodyState {
+                u: b[0],
+                v: b[1],
+                w: b[2],
+                p: b[3],
+                q: b[4],
+                r: b[5],
+                phi: b[6],
+                theta: b[7],
+                psi: b[8],
+                north_m: b[9],
+                east_m: b[10],
+                down_m: b[11],
+            },
+            rotor: x.rotor,
+            engine: EngineState {
+                omega_rad_per_s: x.engine[0],
+                fuel_flow_kg_per_s: x.engine[1],
+                engine_torque_nm: x.engine[2],
+            },
+        }
+    }
+
+    fn from_vehicle(x: &VehicleState) -> FlightState {
+        let b = &x.body;
+        FlightState {
+            body: [
+                b.u, b.v, b.w, b.p, b.q, b.r, b.phi, b.theta, b.psi, b.north_m, b.east_m, b.down_m,
+            ],
+            rotor: x.rotor,
+            engine: [
+                x.engine.omega_rad_per_s,
+                x.engine.fuel_flow_kg_per_s,
+                x.engine.engine_torque_nm,
+            ],
+        }
+    }
+
+    impl FlightState {
+        /// The vehicle's own state type.
+        pub fn to_vehicle_state(&self) -> VehicleState {
+            to_vehicle(self)
+        }
+
+        pub fn from_vehicle_state(x: &VehicleState) -> Self {
+            from_vehicle(x)
+        }
+    }
+
+    impl Inputs {
+        /// The vehicle's control type (radius rate zero: trim is steady).
+        pub fn to_controls(&self) -> Controls {
+            Controls {
+                lateral_pct: self.lateral_pct,
+                longitudinal_pct: self.longitudinal_pct,
+                collective_pct: self.collective_pct,
+                pedal_pct: self.pedal_pct,
+                throttle_pct: self.throttle_pct,
+                radius_m: self.radius_m,
+                radius_dot_m_per_s: 0.0,
+            }
+        }
+    }
+
+    impl<R: RotorModel> FlightModel for Vehicle<R> {
+        fn derivatives(
+            &self,
+            x: &FlightState,
+            u: &Inputs,
+            atmosphere: &Atmosphere,
+            acceleration: &HubAcceleration,
+        ) -> (FlightState, Observed) {
+            let env = Environment {
+                altitude_m: atmosphere.altitude_m,
+                temperature_offset_k: atmosphere.temperature_offset_k,
+                wind_ned_m_per_s: Vec3::zeros(),
+            };
+            let acc = AccelEstimate {
+                omega_dot_body_rad_per_s2: acceleration.omega_dot_body_rad_per_s2,
+                specific_force_body_m_per_s2: acceleration.specific_force_body_m_per_s2,
+                rotor_omega_dot_rad_per_s2: 0.0,
+            };
+            let (dx, o) = Vehicle::derivatives(self, &to_vehicle(x), &u.to_controls(), &env, &acc);
+            let observed = Observed {
+                theta0_rad: o.theta0_rad,
+                theta1s_rad: o.theta1s_rad,
+                theta1c_rad: o.theta1c_rad,
+                theta0_tr_rad: o.theta0_tr_rad,
+                thrust_n: o.thrust_n,
+                torque_nm: o.torque_nm,
+                power_induced_w: o.power_induced_w,
+                power_profile_w: o.power_profile_w,
+                power_total_w: o.power_total_w,
+                tail_thrust_n: o.tail_rotor_thrust_n,
+                tail_power_w: o.tail_rotor_power_w,
+                load_power_w: o.load_torque_nm * o.rotor_speed_rad_per_s,
+                radius_clamped: o.radius_clamped,
+            };
+            (from_vehicle(&dx), observed)
+        }
+
+        fn nominal_rotor_speed_rad_per_s(&self) -> f64 {
+            self.rotor_layout().omega_nominal_rad_per_s
+        }
+
+        fn engine_guess(&self) -> ([f64; 3], f64) {
+            // About the study's 40 kt power (1,200 hp main rotor plus tail rotor and accessories).
+            self.engine_for_load(
+                self.nominal_rotor_speed_rad_per_s(),
+                1400.0 * crate::units::HP_TO_W,
+            )
+        }
+
+        fn engine_for_load(&self, omega_rad_per_s: f64, load_power_w: f64) -> ([f64; 3], f64) {
+            let e = self.engine().steady_state(omega_rad_per_s, load_power_w);
+            (
+                [e.omega_rad_per_s, e.fuel_flow_kg_per_s, e.engine_torque_nm],
+                self.engine().throttle_for_power_pct(load_power_w),
+            )
+        }
+
+        fn describe(&self) -> Vec<(String, f64)> {
+            let c = self.config();
+            vec![
+                ("gross_weight_kg".into(), c.gross_weight_kg),
+                ("cg_fs_in".into(), c.cg_fs_in),
+                ("cg_wl_in".into(), c.cg_wl_in),
+            ]
+        }
+    }
 }
