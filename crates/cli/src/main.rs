@@ -123,7 +123,6 @@ fn create(path: &Path) -> Result<Box<dyn Write>, CliError> {
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
-    let model = vehicle_model::build(cli.config)?;
     let opts = TrimOptions::default();
     let mut stdout = io::stdout();
     match cli.command {
@@ -133,6 +132,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             csv,
             paper_units,
         } => {
+            let model = vehicle_model::build(cli.config)?;
             let res = trim(model.as_ref(), &condition.request(), &opts)?;
             let rows = [TrimRowSi::from_result(&res)];
             print_table(&mut stdout, &rows)?;
@@ -149,6 +149,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             out,
             azimuth_samples,
         } => {
+            let model = vehicle_model::build(cli.config)?;
             let res = trim(model.as_ref(), &condition.request(), &opts)?;
             print_table(&mut stdout, &[TrimRowSi::from_result(&res)])?;
             let lin = linearize(
@@ -199,6 +200,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                     ))
                 }
             };
+            let model = vehicle_model::build(cli.config)?;
             let mut rows = Vec::with_capacity(points.len());
             let mut previous: Option<TrimResult> = None;
             for c in &points {
