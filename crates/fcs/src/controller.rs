@@ -1,0 +1,590 @@
+//! The control law: one evaluation gives the sticks and the rates of the controller's own states
+//! (filters and integrators) from those states and the inputs. The FMU uses [`Controller::step`]
+//! (outputs from the inputs at the step's start, then filters advanced exactly and integrators
+//! by the error held over the step); analyses can integrate [`Controller::evaluate`] in continuous
+//! time together with a plant.
+//!
+//! Sign conventions: body axes x forward, y right, z down (w positive down); `V_Z` is inertial and
+//! positive up (rate of climb). With `V_Z = u sin(theta) - v sin(phi) cos(theta) - w cos(phi)
+//! cos(theta)` and the small terms `u' sin(theta)` and the `v` terms dropped (as in the paper),
+//! `V_Z' = u theta' cos(theta) - w' cos(theta) cos(phi)`, so the body-axis heave pseudo-command is
+//! `nu_w = (-nu_VZ + u theta' cos(theta)) / (cos(theta) cos(phi))`. (The paper's form
+//! `(nu_VZ + u theta' cos(theta)) / (...)` is the same law written for `V_Z` positive down.)
+//! Attitude rates `phi'`, `theta'` (for the derivative terms and `theta'` above) are the inversion
+//! model's prediction `C_i A_r dx`, the same model the inversion uses.
+//!
+//! Anti-windup is conditional integration: an integrator stops while its contribution to the
+//! sticks (through the column of `M^-1` of its axis) would drive a stick already at a limit
+//! further out; the outer-loop integrators stop while the lateral or longitudinal stick is at a
+//! limit; the governor's integrator stops while the throttle is at a limit and the error pushes out.
+
+use nalgebra::{Vector2, Vector4};
+
+use crate::compensator::{integrate_once, integrate_twice};
+use crate::filters::{FirstOrderFilter, SecondOrderFilter};
+use crate::gains::{Gains, HeaveCompensator, Options};
+use crate::governor::throttle_pct;
+use crate::inversion::{idx, InversionModel, Vector8};
+use crate::outer_loop::attitude_commands;
+use crate::FcsError;
+
+/// The vehicle's measured states (SI; the FMU's inputs of the same names).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Measurements {
+    pub u_m_per_s: f64,
+    pub v_m_per_s: f64,
+    pub w_m_per_s: f64,
+    pub p_rad_per_s: f64,
+    pub q_rad_per_s: f64,
+    pub r_rad_per_s: f64,
+    pub phi_rad: f64,
+    pub theta_rad: f64,
+    pub psi_rad: f64,
+    /// Heading frame: along the heading, to its right, positive up.
+    pub ground_speed_longitudinal_m_per_s: f64,
+    pub ground_speed_lateral_m_per_s: f64,
+    pub ground_speed_vertical_m_per_s: f64,
+    pub altitude_m: f64,
+    pub omega_rad_per_s: f64,
+    pub radius_m: f64,
+}
+
+/// Trim sticks published by the vehicle (%).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TrimSticks {
+    pub lateral_pct: f64,
+    pub longitudinal_pct: f64,
+    pub collective_pct: f64,
+    pub pedal_pct: f64,
+    pub throttle_pct: f64,
+}
+
+/// Pilot commands, all increments from trim (zero = hold the trim condition).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Commands {
+    pub ground_speed_longitudinal_m_per_s: f64,
+    pub ground_speed_lateral_m_per_s: f64,
+    /// Positive up.
+    pub vertical_speed_m_per_s: f64,
+    pub yaw_rate_rad_per_s: f64,
+    /// Used when the outer loop is off.
+    pub phi_rad: f64,
+    pub theta_rad: f64,
+}
+
+/// Everything the law reads at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Inputs {
+    pub measurements: Measurements,
+    pub trim: TrimSticks,
+    pub commands: Commands,
+}
+
+/// Number of controller states (filters and integrators).
+pub const N_STATES: usize = 16;
+
+/// The controller's dynamic states; also used for their rates.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ControllerState {
+    /// `[r, r']` of the roll and pitch filters (rad, rad/s).
+    pub roll_ref: Vector2<f64>,
+    pub pitch_ref: Vector2<f64>,
+    /// Heave (m/s, up), yaw (rad/s), ground speeds (m/s) references.
+    pub heave_ref: f64,
+    pub yaw_ref: f64,
+    pub vx_ref: f64,
+    pub vy_ref: f64,
+    /// Error integrals.
+    pub roll_int: f64,
+    pub pitch_int: f64,
+    pub heave_int1: f64,
+    /// Second integral (PII only).
+    pub heave_int2: f64,
+    pub yaw_int: f64,
+    pub vx_int: f64,
+    pub vy_int: f64,
+    pub governor_int: f64,
+}
+
+impl ControllerState {
+    #[must_use]
+    pub fn to_array(&self) -> [f64; N_STATES] {
+        [
+            self.roll_ref[0],
+            self.roll_ref[1],
+            self.pitch_ref[0],
+            self.pitch_ref[1],
+            self.heave_ref,
+            self.yaw_ref,
+            self.vx_ref,
+            self.vy_ref,
+            self.roll_int,
+            self.pitch_int,
+            self.heave_int1,
+            self.heave_int2,
+            self.yaw_int,
+            self.vx_int,
+            self.vy_int,
+            self.governor_int,
+        ]
+    }
+
+    #[must_use]
+    pub fn from_array(a: &[f64; N_STATES]) -> Self {
+        Self {
+            roll_ref: Vector2::new(a[0], a[1]),
+            pitch_ref: Vector2::new(a[2], a[3]),
+            heave_ref: a[4],
+            yaw_ref: a[5],
+            vx_ref: a[6],
+            vy_ref: a[7],
+            roll_int: a[8],
+            pitch_int: a[9],
+            heave_int1: a[10],
+            heave_int2: a[11],
+            yaw_int: a[12],
+            vx_int: a[13],
+            vy_int: a[14],
+            governor_int: a[15],
+        }
+    }
+}
+
+/// Internal signals, for plotting (increments from trim unless said otherwise).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Signals {
+    /// Inner-loop commands into the filters `[dphi, dtheta, dV_Z, dr]` (from the outer loop
+    /// or the pilot for phi and theta).
+    pub inner_command: [f64; 4],
+    /// Filter references `[dphi, dtheta, dV_Z, dr]`.
+    pub reference: [f64; 4],
+    /// Errors `reference - measured` `[phi, theta, V_Z, r]`.
+    pub error: [f64; 4],
+    /// Pseudo-commands `[nu_phi, nu_theta, nu_VZ, nu_w, nu_r]`.
+    pub pseudo_command: [f64; 5],
+    /// Outer loop references and errors `[V_X, V_Y]`.
+    pub ground_speed_reference: [f64; 2],
+    pub ground_speed_error: [f64; 2],
+    /// Rotor-speed error `Omega_ref - Omega`.
+    pub omega_error_rad_per_s: f64,
+    /// Unlimited sticks `[lat, long, coll, ped, throttle]` (%).
+    pub unlimited_pct: [f64; 5],
+}
+
+/// The law's output at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Output {
+    /// `[lat, long, coll, ped, throttle]` (%), within the limits.
+    pub sticks_pct: [f64; 5],
+    /// Which of them is at a limit.
+    pub saturated: [bool; 5],
+    pub signals: Signals,
+}
+
+/// One evaluation of the law.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Evaluation {
+    pub output: Output,
+    /// Rates of the controller states (filters: their state equations; integrators: the error,
+    /// or zero while anti-windup holds them).
+    pub rates: ControllerState,
+    /// Commands into the filters `[phi, theta, V_Z, r, V_X, V_Y]` (held over a discrete step).
+    pub filter_commands: [f64; 6],
+    /// Whether the second heave integral runs (PII and not held by anti-windup).
+    pub heave_int2_enabled: bool,
+}
+
+/// What a discrete step reports besides the output.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepReport {
+    pub output: Output,
+    /// Sticks whose saturation episode began at this step (report once per episode).
+    pub saturation_began: [bool; 5],
+    pub saturation_ended: [bool; 5],
+}
+
+/// The controller: model, constants, filters (with their discretisation) and states.
+#[derive(Debug, Clone)]
+pub struct Controller {
+    model: InversionModel,
+    gains: Gains,
+    options: Options,
+    roll_filter: SecondOrderFilter,
+    pitch_filter: SecondOrderFilter,
+    heave_filter: FirstOrderFilter,
+    yaw_filter: FirstOrderFilter,
+    vx_filter: FirstOrderFilter,
+    vy_filter: FirstOrderFilter,
+    state: ControllerState,
+    saturated: [bool; 5],
+}
+
+fn check_finite(name: &'static str, value: f64) -> Result<(), FcsError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(FcsError::NonFiniteInput { name, value })
+    }
+}
+
+impl Inputs {
+    /// Refuses non-finite inputs, naming the first one.
+    pub fn validate(&self) -> Result<(), FcsError> {
+        let m = &self.measurements;
+        let t = &self.trim;
+        let c = &self.commands;
+        for (name, v) in [
+            ("body.u", m.u_m_per_s),
+            ("body.v", m.v_m_per_s),
+            ("body.w", m.w_m_per_s),
+            ("body.p", m.p_rad_per_s),
+            ("body.q", m.q_rad_per_s),
+            ("body.r", m.r_rad_per_s),
+            ("euler.phi", m.phi_rad),
+            ("euler.theta", m.theta_rad),
+            ("euler.psi", m.psi_rad),
+            (
+                "groundSpeed.longitudinal",
+                m.ground_speed_longitudinal_m_per_s,
+            ),
+            ("groundSpeed.lateral", m.ground_speed_lateral_m_per_s),
+            ("groundSpeed.vertical", m.ground_speed_vertical_m_per_s),
+            ("altitude", m.altitude_m),
+            ("rotor.omega", m.omega_rad_per_s),
+            ("rotor.radius", m.radius_m),
+            ("trim.stick.lateral", t.lateral_pct),
+            ("trim.stick.longitudinal", t.longitudinal_pct),
+            ("trim.stick.collective", t.collective_pct),
+            ("trim.pedal", t.pedal_pct),
+            ("trim.throttle", t.throttle_pct),
+            (
+                "command.groundSpeed.longitudinal",
+                c.ground_speed_longitudinal_m_per_s,
+            ),
+            (
+                "command.groundSpeed.lateral",
+                c.ground_speed_lateral_m_per_s,
+            ),
+            ("command.verticalSpeed", c.vertical_speed_m_per_s),
+            ("command.yawRate", c.yaw_rate_rad_per_s),
+            ("command.phi", c.phi_rad),
+            ("command.theta", c.theta_rad),
+        ] {
+            check_finite(name, v)?;
+        }
+        Ok(())
+    }
+}
+
+/// Whether an integrator whose stick sensitivity is `column * gain_rate` may run.
+fn may_integrate(column: &Vector4<f64>, push: f64, raw: &[f64; 5], min: f64, max: f64) -> bool {
+    (0..4).all(|j| {
+        let d = column[j] * push;
+        !((raw[j] > max && d > 0.0) || (raw[j] < min && d < 0.0))
+    })
+}
+
+impl Controller {
+    /// A controller with every integrator at zero and every filter at the trim (zero increment).
+    pub fn new(model: InversionModel, gains: Gains, options: Options) -> Result<Self, FcsError> {
+        gains.validate()?;
+        options.validate()?;
+        let f = gains.filters;
+        Ok(Self {
+            model,
+            gains,
+            options,
+            roll_filter: SecondOrderFilter::new(f.roll),
+            pitch_filter: SecondOrderFilter::new(f.pitch),
+            heave_filter: FirstOrderFilter::new(f.heave_tau_s),
+            yaw_filter: FirstOrderFilter::new(f.yaw_tau_s),
+            vx_filter: FirstOrderFilter::new(f.ground_speed_tau_s),
+            vy_filter: FirstOrderFilter::new(f.ground_speed_tau_s),
+            state: ControllerState::default(),
+            saturated: [false; 5],
+        })
+    }
+
+    /// Integrators and filters back to zero, saturation episodes closed.
+    pub fn reset(&mut self) {
+        self.state = ControllerState::default();
+        self.saturated = [false; 5];
+    }
+
+    #[must_use]
+    pub fn model(&self) -> &InversionModel {
+        &self.model
+    }
+    #[must_use]
+    pub fn gains(&self) -> &Gains {
+        &self.gains
+    }
+    #[must_use]
+    pub fn options(&self) -> &Options {
+        &self.options
+    }
+    #[must_use]
+    pub fn state(&self) -> &ControllerState {
+        &self.state
+    }
+    /// Which sticks are in a saturation episode.
+    #[must_use]
+    pub fn saturated(&self) -> [bool; 5] {
+        self.saturated
+    }
+    /// Restores states (e.g. from an FMU state image).
+    pub fn set_state(&mut self, state: ControllerState, saturated: [bool; 5]) {
+        self.state = state;
+        self.saturated = saturated;
+    }
+
+    /// The law for controller state `s` and `inputs` (no validation, no side effects).
+    #[must_use]
+    pub fn evaluate(&self, s: &ControllerState, inputs: &Inputs) -> Evaluation {
+        let m = &inputs.measurements;
+        let c = &inputs.commands;
+        let g = &self.gains;
+        let o = &self.options;
+        let model = &self.model;
+        let x = Vector8::from_column_slice(&[
+            m.u_m_per_s,
+            m.v_m_per_s,
+            m.w_m_per_s,
+            m.p_rad_per_s,
+            m.q_rad_per_s,
+            m.r_rad_per_s,
+            m.phi_rad,
+            m.theta_rad,
+        ]);
+        let dx = x - model.x_trim;
+        let du2_m = m.radius_m - model.radius_trim_m;
+        let (vx0, vy0, vz0) = model.ground_speed_trim_m_per_s;
+        let dvx = m.ground_speed_longitudinal_m_per_s - vx0;
+        let dvy = m.ground_speed_lateral_m_per_s - vy0;
+        let dvz = m.ground_speed_vertical_m_per_s - vz0;
+        let mut rates = ControllerState::default();
+
+        // Outer loop: ground speeds -> attitude commands.
+        let (phi_cmd, theta_cmd, gs_err) = if o.outer_loop {
+            let cx = c.ground_speed_longitudinal_m_per_s;
+            let cy = c.ground_speed_lateral_m_per_s;
+            rates.vx_ref = self.vx_filter.derivative(s.vx_ref, cx);
+            rates.vy_ref = self.vy_filter.derivative(s.vy_ref, cy);
+            let ex = s.vx_ref - dvx;
+            let ey = s.vy_ref - dvy;
+            let gs = &g.ground_speed;
+            let nu = Vector2::new(
+                rates.vx_ref + gs.kp * ex + gs.ki * s.vx_int,
+                rates.vy_ref + gs.kp * ey + gs.ki * s.vy_int,
+            );
+            let att = attitude_commands(
+                &model.a_trc,
+                g.gravity_m_per_s2,
+                &nu,
+                &Vector2::new(dvx, dvy),
+            );
+            rates.vx_int = ex;
+            rates.vy_int = ey;
+            (att[0], att[1], [ex, ey])
+        } else {
+            (c.phi_rad, c.theta_rad, [0.0, 0.0])
+        };
+
+        // Inner loop references and errors.
+        let att_rates = model.attitude_rates(&dx);
+        rates.roll_ref = self.roll_filter.derivative(&s.roll_ref, phi_cmd);
+        rates.pitch_ref = self.pitch_filter.derivative(&s.pitch_ref, theta_cmd);
+        rates.heave_ref = self
+            .heave_filter
+            .derivative(s.heave_ref, c.vertical_speed_m_per_s);
+        rates.yaw_ref = self.yaw_filter.derivative(s.yaw_ref, c.yaw_rate_rad_per_s);
+        let e_phi = s.roll_ref[0] - dx[idx::PHI];
+        let e_theta = s.pitch_ref[0] - dx[idx::THETA];
+        let e_vz = s.heave_ref - dvz;
+        let e_r = s.yaw_ref - dx[idx::R];
+        let nu_phi = rates.roll_ref[1]
+            + g.roll.kp * e_phi
+            + g.roll.kd * (s.roll_ref[1] - att_rates[0])
+            + g.roll.ki * s.roll_int;
+        let nu_theta = rates.pitch_ref[1]
+            + g.pitch.kp * e_theta
+            + g.pitch.kd * (s.pitch_ref[1] - att_rates[1])
+            + g.pitch.ki * s.pitch_int;
+        let (heave_ki, nu_vz) = match o.heave {
+            HeaveCompensator::Pi => {
+                let k = &g.heave_pi;
+                (k.ki, rates.heave_ref + k.kp * e_vz + k.ki * s.heave_int1)
+            }
+            HeaveCompensator::Pii => {
+                let k = &g.heave_pii;
+                (
+                    k.ki,
+                    rates.heave_ref + k.kp * e_vz + k.ki * s.heave_int1 + k.kii * s.heave_int2,
+                )
+            }
+        };
+        let (cos_theta, cos_phi) = (m.theta_rad.cos(), m.phi_rad.cos());
+        let heave_scale = 1.0 / (cos_theta * cos_phi);
+        // theta' at trim is zero, so the model's increment is theta' itself.
+        let theta_dot = att_rates[1];
+        let nu_w = (-nu_vz + m.u_m_per_s * theta_dot * cos_theta) * heave_scale;
+        let nu_r = rates.yaw_ref + g.yaw.kp * e_r + g.yaw.ki * s.yaw_int;
+        let nu = Vector4::new(nu_phi, nu_theta, nu_w, nu_r);
+        let du1 = model.controls(&nu, &dx, du2_m);
+
+        // Sticks, governor, limits.
+        let t = &inputs.trim;
+        let (lo, hi) = (o.stick_min_pct, o.stick_max_pct);
+        let mut raw = [
+            t.lateral_pct + du1[0],
+            t.longitudinal_pct + du1[1],
+            t.collective_pct + du1[2],
+            t.pedal_pct + du1[3],
+            0.0,
+        ];
+        let coll_applied = raw[2].clamp(lo, hi);
+        let e_omega = o.omega_ref_rad_per_s - m.omega_rad_per_s;
+        raw[4] = throttle_pct(
+            &g.governor,
+            t.throttle_pct,
+            e_omega,
+            s.governor_int,
+            coll_applied - t.collective_pct,
+        );
+        let mut sticks = [0.0; 5];
+        let mut saturated = [false; 5];
+        for j in 0..5 {
+            sticks[j] = raw[j].clamp(lo, hi);
+            saturated[j] = raw[j] > hi || raw[j] < lo;
+        }
+
+        // Integrator rates with conditional integration.
+        let aw = o.anti_windup;
+        let col = |i: usize| model.m_inv.column(i).into_owned();
+        let allow =
+            |column: Vector4<f64>, push: f64| !aw || may_integrate(&column, push, &raw, lo, hi);
+        rates.roll_int = if allow(col(0), g.roll.ki * e_phi) {
+            e_phi
+        } else {
+            0.0
+        };
+        rates.pitch_int = if allow(col(1), g.pitch.ki * e_theta) {
+            e_theta
+        } else {
+            0.0
+        };
+        // nu_w = -nu_VZ * heave_scale + ...: the heave column seen from nu_VZ has the minus sign.
+        let heave_col = -col(2) * heave_scale;
+        rates.heave_int1 = if allow(heave_col, heave_ki * e_vz) {
+            e_vz
+        } else {
+            0.0
+        };
+        let heave_int2_enabled =
+            o.heave == HeaveCompensator::Pii && allow(heave_col, g.heave_pii.kii * s.heave_int1);
+        rates.heave_int2 = if heave_int2_enabled {
+            s.heave_int1
+        } else {
+            0.0
+        };
+        rates.yaw_int = if allow(col(3), g.yaw.ki * e_r) {
+            e_r
+        } else {
+            0.0
+        };
+        if aw && (saturated[0] || saturated[1]) {
+            rates.vx_int = 0.0;
+            rates.vy_int = 0.0;
+        }
+        let gov_push = g.governor.ki_pct_per_rad * e_omega;
+        let gov_blocked =
+            aw && ((raw[4] > hi && gov_push > 0.0) || (raw[4] < lo && gov_push < 0.0));
+        rates.governor_int = if gov_blocked { 0.0 } else { e_omega };
+
+        Evaluation {
+            output: Output {
+                sticks_pct: sticks,
+                saturated,
+                signals: Signals {
+                    inner_command: [
+                        phi_cmd,
+                        theta_cmd,
+                        c.vertical_speed_m_per_s,
+                        c.yaw_rate_rad_per_s,
+                    ],
+                    reference: [s.roll_ref[0], s.pitch_ref[0], s.heave_ref, s.yaw_ref],
+                    error: [e_phi, e_theta, e_vz, e_r],
+                    pseudo_command: [nu_phi, nu_theta, nu_vz, nu_w, nu_r],
+                    ground_speed_reference: [s.vx_ref, s.vy_ref],
+                    ground_speed_error: gs_err,
+                    omega_error_rad_per_s: e_omega,
+                    unlimited_pct: raw,
+                },
+            },
+            rates,
+            heave_int2_enabled,
+            filter_commands: [
+                phi_cmd,
+                theta_cmd,
+                c.vertical_speed_m_per_s,
+                c.yaw_rate_rad_per_s,
+                c.ground_speed_longitudinal_m_per_s,
+                c.ground_speed_lateral_m_per_s,
+            ],
+        }
+    }
+
+    /// The output for the current state and `inputs`, without advancing (initialisation).
+    pub fn output(&self, inputs: &Inputs) -> Result<Output, FcsError> {
+        inputs.validate()?;
+        Ok(self.evaluate(&self.state, inputs).output)
+    }
+
+    /// One discrete step of `h_s`: the output from the inputs at the step's start (held over the
+    /// step), then the filters advanced exactly with their commands held, the integrators by
+    /// the error held (exact for a held error).
+    pub fn step(&mut self, inputs: &Inputs, h_s: f64) -> Result<StepReport, FcsError> {
+        if !(h_s.is_finite() && h_s > 0.0) {
+            return Err(FcsError::StepSize(h_s));
+        }
+        inputs.validate()?;
+        let ev = self.evaluate(&self.state, inputs);
+        let r = &ev.rates;
+        let fc = ev.filter_commands;
+        let mut s = self.state;
+        self.roll_filter.advance(&mut s.roll_ref, fc[0], h_s);
+        self.pitch_filter.advance(&mut s.pitch_ref, fc[1], h_s);
+        self.heave_filter.advance(&mut s.heave_ref, fc[2], h_s);
+        self.yaw_filter.advance(&mut s.yaw_ref, fc[3], h_s);
+        if self.options.outer_loop {
+            self.vx_filter.advance(&mut s.vx_ref, fc[4], h_s);
+            self.vy_filter.advance(&mut s.vy_ref, fc[5], h_s);
+        }
+        s.roll_int = integrate_once(s.roll_int, r.roll_int, h_s);
+        s.pitch_int = integrate_once(s.pitch_int, r.pitch_int, h_s);
+        (s.heave_int1, s.heave_int2) = integrate_twice(
+            s.heave_int1,
+            s.heave_int2,
+            r.heave_int1,
+            ev.heave_int2_enabled,
+            h_s,
+        );
+        s.yaw_int = integrate_once(s.yaw_int, r.yaw_int, h_s);
+        s.vx_int = integrate_once(s.vx_int, r.vx_int, h_s);
+        s.vy_int = integrate_once(s.vy_int, r.vy_int, h_s);
+        s.governor_int = integrate_once(s.governor_int, r.governor_int, h_s);
+        self.state = s;
+
+        let sat = ev.output.saturated;
+        let mut report = StepReport {
+            output: ev.output,
+            ..StepReport::default()
+        };
+        for (j, (&now, &before)) in sat.iter().zip(&self.saturated).enumerate() {
+            report.saturation_began[j] = now && !before;
+            report.saturation_ended[j] = !now && before;
+        }
+        self.saturated = sat;
+        Ok(report)
+    }
+}

@@ -1,0 +1,229 @@
+//! The inner-loop inversion model, precomputed once from the 8-state reduced linear model.
+//!
+//! State order (canonical, whatever the file's order): `x_r = [u v w p q r phi theta]`
+//! (m/s, rad/s, rad), controls `u1r = [lat long coll ped]` (%), `u2 = R_span` (m).
+//! Controlled variables and relative degrees: phi (k = 2), theta (k = 2), w (k = 1, the body
+//! axis image of V_Z), r (k = 1). Row i of the control matrix is `C_i A^(k_i - 1) B1r`, of the
+//! free response `C_i A^(k_i) x`, of the morphing feed-forward `C_i A^(k_i - 1) B2r`. The law
+//! `du1 = M^-1 (nu - N dx - F du2)` is evaluated as `M^-1 nu - (M^-1 N) dx - (M^-1 F) du2` with
+//! the products formed here, so a step is three small matrix-vector products.
+
+use lti::LinearModel;
+use nalgebra::{Matrix2, Matrix4, SMatrix, SVector, Vector2, Vector4};
+
+use crate::FcsError;
+
+pub type Vector8 = SVector<f64, 8>;
+pub type Matrix8 = SMatrix<f64, 8, 8>;
+pub type Matrix4x8 = SMatrix<f64, 4, 8>;
+
+/// Canonical state names, in order.
+pub const STATE_NAMES: [&str; 8] = ["u", "v", "w", "p", "q", "r", "phi", "theta"];
+/// Index of each state in the canonical order.
+pub mod idx {
+    pub const U: usize = 0;
+    pub const V: usize = 1;
+    pub const W: usize = 2;
+    pub const P: usize = 3;
+    pub const Q: usize = 4;
+    pub const R: usize = 5;
+    pub const PHI: usize = 6;
+    pub const THETA: usize = 7;
+}
+
+/// Accepted names of each control input (the vehicle's names first), in u1r order.
+const CONTROL_NAMES: [&[&str]; 4] = [
+    &["delta_lat", "stick.lateral", "lat"],
+    &["delta_long", "stick.longitudinal", "long"],
+    &["delta_coll", "stick.collective", "coll"],
+    &["delta_ped", "pedal", "ped"],
+];
+
+/// Name of the input group holding the pilot controls (u1) and the rotor radius (u2).
+pub const CONTROLS_GROUP: &str = "controls";
+pub const RADIUS_GROUP: &str = "radius";
+
+/// Body velocity in the heading frame (x along the heading, y right, z down) for attitude
+/// `phi`, `theta`: `V_h = R_y(theta) R_x(phi) v_body`. Returns `(V_X, V_Y, V_Z up)`.
+#[must_use]
+pub fn heading_frame_velocity(u: f64, v: f64, w: f64, phi: f64, theta: f64) -> (f64, f64, f64) {
+    let (sp, cp) = phi.sin_cos();
+    let (st, ct) = theta.sin_cos();
+    let vx = ct * u + st * sp * v + st * cp * w;
+    let vy = cp * v - sp * w;
+    let vz_down = -st * u + ct * sp * v + ct * cp * w;
+    (vx, vy, -vz_down)
+}
+
+/// The precomputed inversion and everything else the law needs from the model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InversionModel {
+    pub a: Matrix8,
+    pub b1: SMatrix<f64, 8, 4>,
+    pub b2: Vector8,
+    /// `M^-1`, `M^-1 N`, `M^-1 F`.
+    pub m_inv: Matrix4<f64>,
+    pub m_inv_n: Matrix4x8,
+    pub m_inv_f: Vector4<f64>,
+    /// Rows `C_i A` of phi and theta: the model's prediction of phi' and theta' (valid as the
+    /// attitudes have relative degree 2, `C_i B1r = 0`).
+    pub attitude_rate_rows: SMatrix<f64, 2, 8>,
+    /// `[[X_u X_v],[Y_u Y_v]]`.
+    pub a_trc: Matrix2<f64>,
+    /// Trim state (canonical order), radius and controls.
+    pub x_trim: Vector8,
+    pub radius_trim_m: f64,
+    pub controls_trim_pct: Vector4<f64>,
+    /// Trim ground speeds in the heading frame (V_Z positive up).
+    pub ground_speed_trim_m_per_s: (f64, f64, f64),
+    pub description: String,
+}
+
+fn content(msg: String) -> FcsError {
+    FcsError::ModelContent(msg)
+}
+
+impl InversionModel {
+    /// Reads a model JSON (the `lti::LinearModel` format) and precomputes the inversion.
+    pub fn from_json(text: &str) -> Result<Self, FcsError> {
+        Self::from_linear_model(&LinearModel::from_json(text)?)
+    }
+
+    /// Precomputes the inversion from the 8-state reduced model.
+    pub fn from_linear_model(model: &LinearModel) -> Result<Self, FcsError> {
+        model.validate()?;
+        if model.n_states() != 8 {
+            return Err(content(format!(
+                "expected the 8-state reduced model [u v w p q r phi theta], found {} states",
+                model.n_states()
+            )));
+        }
+        let map: Vec<usize> = STATE_NAMES
+            .iter()
+            .map(|n| model.state_index(n))
+            .collect::<Result<_, _>>()?;
+        let controls = model.input_group(CONTROLS_GROUP)?;
+        let cols: Vec<usize> = CONTROL_NAMES
+            .iter()
+            .enumerate()
+            .map(|(k, names)| {
+                controls
+                    .inputs
+                    .iter()
+                    .position(|s| names.contains(&s.name.as_str()))
+                    .or(if controls.inputs.len() == 4 {
+                        Some(k)
+                    } else {
+                        None
+                    })
+                    .ok_or_else(|| {
+                        content(format!(
+                            "input group '{CONTROLS_GROUP}' has no input named {}",
+                            names.join(" or ")
+                        ))
+                    })
+            })
+            .collect::<Result<_, _>>()?;
+        let radius = model.input_group(RADIUS_GROUP)?;
+        if radius.inputs.len() != 1 {
+            return Err(content(format!(
+                "input group '{RADIUS_GROUP}' must hold exactly one input (R_span), found {}",
+                radius.inputs.len()
+            )));
+        }
+
+        let a = Matrix8::from_fn(|i, j| model.a[(map[i], map[j])]);
+        let b1 = SMatrix::<f64, 8, 4>::from_fn(|i, j| controls.b[(map[i], cols[j])]);
+        let b2 = Vector8::from_fn(|i, _| radius.b[(map[i], 0)]);
+        let op = &model.operating_point;
+        if op.state_trim.len() != 8 {
+            return Err(content(
+                "the operating point has no state trim (u, w, theta ... at trim are needed)".into(),
+            ));
+        }
+        let x_trim = Vector8::from_fn(|i, _| op.state_trim[map[i]]);
+        let controls_trim_pct = Vector4::from_fn(|j, _| controls.trim[cols[j]]);
+        let radius_trim_m = radius.trim[0];
+        let all_finite = a
+            .iter()
+            .chain(b1.iter())
+            .chain(b2.iter())
+            .chain(x_trim.iter())
+            .chain(controls_trim_pct.iter())
+            .all(|v| v.is_finite())
+            && radius_trim_m.is_finite();
+        if !all_finite {
+            return Err(content("the model holds non-finite numbers".into()));
+        }
+
+        let a2 = a * a;
+        let rows_k = |i: usize, k2: bool| {
+            if k2 {
+                a2.row(i).into_owned()
+            } else {
+                a.row(i).into_owned()
+            }
+        };
+        let ab1 = a * b1;
+        let ab2 = a * b2;
+        use idx::*;
+        let axes = [(PHI, true), (THETA, true), (W, false), (R, false)];
+        let mut m = Matrix4::<f64>::zeros();
+        let mut n = Matrix4x8::zeros();
+        let mut f = Vector4::zeros();
+        for (row, &(i, k2)) in axes.iter().enumerate() {
+            m.set_row(
+                row,
+                &if k2 {
+                    ab1.row(i).into_owned()
+                } else {
+                    b1.row(i).into_owned()
+                },
+            );
+            n.set_row(row, &rows_k(i, k2));
+            f[row] = if k2 { ab2[i] } else { b2[i] };
+        }
+        let sv = m.singular_values();
+        let rcond = sv.min() / sv.max();
+        // NaN (a non-finite matrix) also fails this test.
+        if rcond.is_nan() || rcond <= 1e-12 {
+            return Err(FcsError::SingularInversion { rcond });
+        }
+        let m_inv = m
+            .try_inverse()
+            .ok_or(FcsError::SingularInversion { rcond })?;
+        let mut attitude_rate_rows = SMatrix::<f64, 2, 8>::zeros();
+        attitude_rate_rows.set_row(0, &a.row(PHI));
+        attitude_rate_rows.set_row(1, &a.row(THETA));
+        let a_trc = Matrix2::new(a[(U, U)], a[(U, V)], a[(V, U)], a[(V, V)]);
+        let ground_speed_trim_m_per_s =
+            heading_frame_velocity(x_trim[U], x_trim[V], x_trim[W], x_trim[PHI], x_trim[THETA]);
+        Ok(Self {
+            a,
+            b1,
+            b2,
+            m_inv,
+            m_inv_n: m_inv * n,
+            m_inv_f: m_inv * f,
+            attitude_rate_rows,
+            a_trc,
+            x_trim,
+            radius_trim_m,
+            controls_trim_pct,
+            ground_speed_trim_m_per_s,
+            description: op.description.clone(),
+        })
+    }
+
+    /// `du1 = M^-1 (nu - N dx - F du2)`, with `nu = [nu_phi, nu_theta, nu_w, nu_r]`.
+    #[must_use]
+    pub fn controls(&self, nu: &Vector4<f64>, dx: &Vector8, du2_m: f64) -> Vector4<f64> {
+        self.m_inv * nu - self.m_inv_n * dx - self.m_inv_f * du2_m
+    }
+
+    /// The model's `[phi', theta']` for the state perturbation `dx`.
+    #[must_use]
+    pub fn attitude_rates(&self, dx: &Vector8) -> Vector2<f64> {
+        self.attitude_rate_rows * dx
+    }
+}
