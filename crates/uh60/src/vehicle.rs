@@ -30,7 +30,7 @@ use crate::loads::{Loads, Vec3};
 use crate::mass::{MassProperties, PROJECT_AIRFRAME_ESTIMATES};
 use crate::mixer::{Mixer, PitchControls, StickPct};
 use crate::rigid_body::{BodyState, RigidBody};
-use crate::rotor::{RotorInputs, RotorOutput, RotorState};
+use crate::rotor::{MainRotor, RotorInputs, RotorOutput, RotorState};
 use crate::tail_rotor::{TailRotor, TailRotorOutput};
 use crate::units::{DEG_TO_RAD, G0_M_PER_S2, HP_TO_W, KT_TO_M_PER_S, SLUG_FT2_TO_KG_M2};
 use serde::Deserialize;
@@ -51,8 +51,9 @@ pub struct RotorLayout {
     pub radius_min_m: f64,
     pub radius_max_m: f64,
     pub number_of_blades: usize,
-    /// Flap angle beyond which `flap_stop_hit` is raised, rad.
-    pub flap_stop_rad: f64,
+    /// Flap-stop angles (up positive, down negative), rad: `flap_stop_hit` is raised beyond them.
+    pub flap_stop_up_rad: f64,
+    pub flap_stop_down_rad: f64,
 }
 
 /// What the assembly needs of a main-rotor model (the contract of `crate::rotor`).
@@ -431,9 +432,10 @@ pub struct VehicleOutputs {
     pub flap_stop_hit: bool,
 }
 
-/// The assembled vehicle over a main-rotor model `R`.
+/// The assembled vehicle over a main-rotor model `R` (the blade-element [`MainRotor`] unless a
+/// test supplies another).
 #[derive(Debug, Clone)]
-pub struct Vehicle<R> {
+pub struct Vehicle<R = MainRotor> {
     config: VehicleConfig,
     rotor: R,
     layout: RotorLayout,
@@ -759,11 +761,10 @@ impl<R: RotorModel> Vehicle<R> {
         // Outputs.
         let v_ned = c_nb.transpose() * b.velocity_body_m_per_s();
         let (sp, cp) = b.psi.sin_cos();
-        let flap_stop_hit = x
-            .rotor
-            .beta
-            .iter()
-            .any(|beta| beta.abs() >= self.layout.flap_stop_rad);
+        let flap_stop_hit = rotor_out.flap_stop_hit
+            || x.rotor.beta.iter().any(|&beta| {
+                beta >= self.layout.flap_stop_up_rad || beta <= self.layout.flap_stop_down_rad
+            });
         let gravity = Loads {
             force_n: gravity_force,
             moment_nm: Vec3::zeros(),
@@ -921,5 +922,40 @@ impl AccelEstimate {
         self.omega_dot_body_rad_per_s2 = out.omega_dot_body_rad_per_s2;
         self.specific_force_body_m_per_s2 = out.specific_force_body_m_per_s2;
         self.rotor_omega_dot_rad_per_s2 = out.rotor_speed_dot_rad_per_s2;
+    }
+}
+
+impl RotorModel for MainRotor {
+    fn layout(&self) -> RotorLayout {
+        let g = self.geometry();
+        let (radius_min_m, radius_max_m) = self.radius_range_m();
+        RotorLayout {
+            hub_fs_in: g.hub_fs_in,
+            hub_bl_in: g.hub_bl_in,
+            hub_wl_in: g.hub_wl_in,
+            omega_nominal_rad_per_s: g.omega_nominal_rad_per_s,
+            baseline_radius_m: g.baseline_radius_m,
+            radius_min_m,
+            radius_max_m,
+            number_of_blades: g.number_of_blades,
+            flap_stop_up_rad: self.config().flap_stops.up_rad,
+            flap_stop_down_rad: self.config().flap_stops.down_rad,
+        }
+    }
+    fn evaluate(&self, x: &RotorState, u: &RotorInputs) -> RotorOutput {
+        MainRotor::evaluate(self, x, u)
+    }
+    fn polar_inertia_kg_m2(&self, radius_m: f64) -> f64 {
+        MainRotor::polar_inertia_kg_m2(self, radius_m)
+    }
+    fn blade_mass_kg(&self, radius_m: f64) -> f64 {
+        self.blade_properties(radius_m).mass_kg
+    }
+}
+
+impl Vehicle<MainRotor> {
+    /// The UH-60A with its blade-element main rotor (`MainRotor::uh60a`).
+    pub fn new(config: &VehicleConfig) -> Result<Self, DataError> {
+        Self::with_rotor(config, MainRotor::uh60a()?)
     }
 }
