@@ -35,9 +35,9 @@ use crate::tail_rotor::{TailRotor, TailRotorOutput};
 use crate::units::{DEG_TO_RAD, G0_M_PER_S2, HP_TO_W, KT_TO_M_PER_S, SLUG_FT2_TO_KG_M2};
 use serde::Deserialize;
 
-/// Default integration step, s: a rotor azimuth step of about 5 deg at 27 rad/s (see
-/// `docs/airframe.md` for the convergence study).
-pub const DEFAULT_STEP_S: f64 = 0.0032;
+/// Default integration step, s: a rotor azimuth step of 11.6 deg at 27 rad/s, from the
+/// convergence study in `docs/airframe.md` (`tests/vehicle_step_convergence.rs`).
+pub const DEFAULT_STEP_S: f64 = 0.0075;
 
 /// Where the main rotor sits and how it turns (what the assembly needs of its geometry).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -848,8 +848,9 @@ impl<R: RotorModel> Vehicle<R> {
         acc: &mut AccelEstimate,
         dt: f64,
     ) -> VehicleOutputs {
-        let k1 = self.derivatives(x, u, env, acc).0.to_vec();
-        self.rk4_from(x, &k1, u, env, acc, dt);
+        let (k1, o1) = self.derivatives(x, u, env, acc);
+        acc.update_from(&o1);
+        self.rk4_from(x, &k1.to_vec(), u, env, acc, dt);
         let (_, out) = self.derivatives(x, u, env, acc);
         acc.update_from(&out);
         out
@@ -869,6 +870,7 @@ impl<R: RotorModel> Vehicle<R> {
         n: usize,
     ) -> VehicleOutputs {
         let (k, mut out) = self.derivatives(x, u, env, acc);
+        acc.update_from(&out);
         let mut k1 = k.to_vec();
         for _ in 0..n {
             self.rk4_from(x, &k1, u, env, acc, dt);
@@ -880,22 +882,25 @@ impl<R: RotorModel> Vehicle<R> {
         out
     }
 
-    /// Advance `x` by one RK4 step given its first stage `k1`.
+    /// Advance `x` by one RK4 step given its first stage `k1`. `acc` enters as the estimate
+    /// from the `k1` evaluation; each later stage takes the estimate of the stage before it (the
+    /// lag of GenHel's previous-evaluation scheme shrinks to a fraction of the step), and `acc`
+    /// leaves as the estimate of the last stage.
     fn rk4_from(
         &self,
         x: &mut VehicleState,
         k1: &[f64; VehicleState::LEN],
         u: &Controls,
         env: &Environment,
-        acc: &AccelEstimate,
+        acc: &mut AccelEstimate,
         dt: f64,
     ) {
         const N: usize = VehicleState::LEN;
         let x0 = x.to_vec();
-        let eval = |xs: &[f64; N]| {
-            self.derivatives(&VehicleState::from_slice(xs), u, env, acc)
-                .0
-                .to_vec()
+        let mut eval = |xs: &[f64; N]| {
+            let (k, o) = self.derivatives(&VehicleState::from_slice(xs), u, env, acc);
+            acc.update_from(&o);
+            k.to_vec()
         };
         let add = |a: &[f64; N], k: &[f64; N], h: f64| {
             let mut y = *a;
