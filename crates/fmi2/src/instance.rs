@@ -165,6 +165,12 @@ impl<M: Model> Instance<M> {
                         }
                     }
                 }
+                // FMI 2.0, 2.1.5: with loggingOn and nCategories > 0 "only debug messages
+                // according to the categories argument shall be output": the list replaces the
+                // enabled set. With loggingOn false the listed categories are switched off.
+                if logging_on {
+                    self.logger.set_all(false);
+                }
                 for c in parsed {
                     self.logger.set_enabled(c, logging_on);
                 }

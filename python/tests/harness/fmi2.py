@@ -266,6 +266,7 @@ class UnpackedFmu:
     guid: str
     variables: dict[str, ScalarVariable]
     default_step_s: float | None
+    log_categories: list[str] = field(default_factory=list)
 
     @property
     def so_path(self) -> Path:
@@ -307,12 +308,14 @@ def read_unpacked(root: Path) -> UnpackedFmu:
         )
     de = md.find("DefaultExperiment")
     step = float(de.get("stepSize")) if de is not None and de.get("stepSize") else None
+    categories = [c.get("name") for c in md.iter("Category")]
     return UnpackedFmu(
         root=root,
         model_identifier=cs.get("modelIdentifier"),
         guid=md.get("guid"),
         variables=variables,
         default_step_s=step,
+        log_categories=categories,
     )
 
 
@@ -381,6 +384,10 @@ class Instance:
             before_exit(self)
         status = self.exit_init()
         assert status == OK, f"fmi2ExitInitializationMode returned {STATUS_NAMES[status]}"
+
+    def set_debug_logging(self, on: bool, categories: list[str]) -> int:
+        arr = (c_char_p * len(categories))(*[c.encode() for c in categories])
+        return self.lib.lib.fmi2SetDebugLogging(self.handle, int(on), len(categories), arr)
 
     def do_step(self, t_s: float, h_s: float) -> int:
         return self.lib.lib.fmi2DoStep(self.handle, t_s, h_s, 1)

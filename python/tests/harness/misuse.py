@@ -17,7 +17,7 @@ import math
 import sys
 from pathlib import Path
 
-from harness.fmi2 import OK, Fmi2Library, Instance, Logger, read_unpacked
+from harness.fmi2 import ERROR, OK, Fmi2Library, Instance, Logger, read_unpacked
 
 BAD_GUID = "{00000000-0000-0000-0000-000000000000}"
 H_S = 0.01
@@ -221,6 +221,67 @@ def case_reset_after_error(c: Case) -> None:
         rows[label] = t_steps
         target.free()
     c.result.update(rows)
+
+
+def resource_location_forms(root: Path) -> dict[str, str | None]:
+    """The resource-location spellings masters really pass (fmi.md, exporter checklist 5)."""
+    res = (root / "resources").resolve()
+    p = str(res)
+    return {
+        "NULL": None,
+        "empty": "",
+        "file:/p": "file:" + p,
+        "file:///p": "file://" + p,
+        "file:////p (ecos)": "file:///" + p,
+        "file://localhost/p": "file://localhost" + p,
+        "trailing slash": res.as_uri() + "/",
+        "percent-encoded": "file://" + p.replace("/", "%2F").replace("%2F", "/", 1),
+        "missing folder": (res / "no-such-folder").as_uri(),
+    }
+
+
+def case_resource_locations(c: Case) -> None:
+    """Every form instantiates, initialises and steps."""
+    outcome = {}
+    for label, uri in resource_location_forms(c.fmu.root).items():
+        inst = Instance(c.lib, c.fmu.guid, uri, name="res", logger=c.logger)
+        if not inst:
+            outcome[label] = "fmi2Instantiate returned NULL"
+            continue
+        ok = inst.setup(0.0) == OK and inst.enter_init() == OK and inst.exit_init() == OK
+        outcome[label] = "ok" if ok and inst.do_step(0.0, H_S) == OK else "failed after instantiate"
+        inst.free()
+    c.result["outcome"] = outcome
+    c.result["status"] = OK if all(v == "ok" for v in outcome.values()) else ERROR
+
+
+def _quiet_run(c: Case, logging_on: bool, categories: list[str] | None) -> list[dict]:
+    """A normal run (init, 20 steps, terminate); the records it logged."""
+    log = Logger()
+    inst = Instance(
+        c.lib, c.fmu.guid, c.fmu.resource_uri, name="log", logging_on=logging_on, logger=log
+    )
+    if categories is not None:
+        assert inst.set_debug_logging(True, categories) == OK, log.messages()
+    log.clear()
+    inst.initialize(0.0)
+    c.run_steps(inst, 20)
+    inst.terminate()
+    inst.free()
+    return [r.__dict__ for r in log.records]
+
+
+def case_logging_filters(c: Case) -> None:
+    """loggingOn and fmi2SetDebugLogging decide what is logged."""
+    inst = c.new()
+    c.result["declared"] = c.fmu.log_categories
+    c.result["accept_declared"] = inst.set_debug_logging(True, c.fmu.log_categories)
+    c.result["accept_all"] = inst.set_debug_logging(True, [])
+    inst.free()
+    c.result["off"] = _quiet_run(c, logging_on=False, categories=None)
+    c.result["errors_only"] = _quiet_run(c, logging_on=True, categories=["logStatusError"])
+    c.result["everything"] = _quiet_run(c, logging_on=True, categories=[])
+    c.result["status"] = OK
 
 
 UNKNOWN_VR = 987654
