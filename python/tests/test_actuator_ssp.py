@@ -87,3 +87,11 @@ def test_set_runs_to_analytic_profile(
 def test_masters_agree_on_ssp(set_name: str, demo_ssp) -> None:
     by_master = {m: step_rows(runs.ssp_run(m, demo_ssp, set_name, STEP_S, STOP_S)) for m in MASTERS}
     assert_masters_agree(by_master)
+
+
+def test_libcosim_default_is_the_first_set(demo_ssp, archive, actuator) -> None:
+    """Without a name libcosim applies each component's first binding; the packer puts the
+    system's first set (retract60) first, so the plain SSP runs the retraction."""
+    rows = step_rows(runs.ssp_run("libcosim", demo_ssp, None, STEP_S, STOP_S))
+    want = expected_radius(set_profile(archive, "retract60", actuator), rows["time"])
+    np.testing.assert_allclose(rows["rotor.radius"], want, rtol=0, atol=RADIUS_TOL_M)

@@ -111,10 +111,14 @@ def run_libcosim_ssp(
 ) -> dict:
     from libcosimpy.CosimExecution import CosimExecution
 
+    """`set_name` None: the SSP as it is (libcosim then applies each component's first set)."""
     archive = ssp_mod.SspArchive(ssp)
     (component,) = archive.components()
     with tempfile.TemporaryDirectory() as tmp:
-        selected = ssp_mod.with_set_first(ssp, set_name, Path(tmp) / ssp.name)
+        if set_name is None:
+            selected = ssp
+        else:
+            selected = ssp_mod.with_set_first(ssp, set_name, Path(tmp) / ssp.name)
         fmu = archive.extract_fmu(component, Path(tmp) / "fmu")
         variables = _variables(fmu)
         execution = CosimExecution.from_ssp_file(str(selected), round(step_s * NS_PER_S))

@@ -41,7 +41,7 @@ def _fmu_run(master: str, fmu: str, params_json: str, step_s: float, stop_s: flo
 
 
 @functools.cache
-def _ssp_run(master: str, ssp: str, set_name: str, step_s: float, stop_s: float) -> dict:
+def _ssp_run(master: str, ssp: str, set_name: str | None, step_s: float, stop_s: float) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         rows = run_json(
             "harness.masters",
@@ -49,8 +49,7 @@ def _ssp_run(master: str, ssp: str, set_name: str, step_s: float, stop_s: float)
                 master,
                 "--ssp",
                 ssp,
-                "--set",
-                set_name,
+                *(["--set", set_name] if set_name is not None else []),
                 "--outputs",
                 ",".join(OUTPUTS),
                 "--step",
@@ -67,5 +66,5 @@ def fmu_run(master: str, fmu: Path, params: dict, step_s: float, stop_s: float) 
     return _fmu_run(master, str(fmu), json.dumps(params, sort_keys=True), step_s, stop_s)
 
 
-def ssp_run(master: str, ssp: Path, set_name: str, step_s: float, stop_s: float) -> dict:
+def ssp_run(master: str, ssp: Path, set_name: str | None, step_s: float, stop_s: float) -> dict:
     return _ssp_run(master, str(ssp), set_name, step_s, stop_s)
