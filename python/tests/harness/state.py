@@ -7,6 +7,9 @@ restore <dir> --state-file F --out R : fresh process and instance: deserialize F
                                        continue from the split step
 refuse  <dir> --state-file F --mode M --out R : deserialize damaged bytes (M: flip-middle,
                                        flip-last, truncate-1, truncate-half, empty)
+
+--params (JSON start values), --split, --steps and --all-outputs choose the run; the defaults
+are SpanActuator with the rate limit active at the split (45 s, the limit acts from ~37 s).
 """
 
 from __future__ import annotations
