@@ -76,7 +76,9 @@ pub struct RotorInputs {
 pub struct RotorOutput {
     pub state_dot: RotorStateDot,
     /// Total hub loads (aerodynamic + blade inertial, hinge-offset moments included) in body axes,
-    /// about the hub centre. The vehicle refers them to the CG.
+    /// about the hub centre. The vehicle refers them to the CG. The blade inertial part holds the
+    /// blades' weight and their reaction to the hub's acceleration (GenHel convention): the rigid
+    /// body that receives these loads must exclude the four blades from its mass.
     pub hub_loads_body: Loads,
     /// Rotor thrust along the shaft (positive up), N.
     pub thrust_n: f64,
