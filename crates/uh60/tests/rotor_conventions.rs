@@ -112,3 +112,31 @@ fn rotor_turns_counter_clockwise_seen_from_above() {
     assert!(out.hub_loads_body.moment_nm.z > 0.0);
     assert!(out.state_dot.psi > 0.0);
 }
+
+#[test]
+fn multi_blade_coordinates_recover_a_known_flapping_pattern() {
+    let rotor = MainRotor::uh60a().unwrap();
+    let radius = rotor.geometry().baseline_radius_m;
+    let u = steady_inputs(&rotor, [0.0; 3], 0.25, 0.0, 0.0, radius);
+    let om = u.omega_rad_per_s;
+    let (b0, b1c, b1s, bd) = (0.05, 0.02, -0.015, 0.004);
+    for &psi in &[0.0, 0.4, 2.2] {
+        // Blades following a pattern whose MBC coordinates are constant in time.
+        let mut x = RotorState {
+            psi,
+            ..Default::default()
+        };
+        for k in 0..4 {
+            let p = psi + k as f64 * std::f64::consts::FRAC_PI_2;
+            let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+            x.beta[k] = b0 + b1c * p.cos() + b1s * p.sin() + bd * sign;
+            x.beta_dot[k] = om * (-b1c * p.sin() + b1s * p.cos());
+        }
+        let o = rotor.evaluate(&x, &u);
+        let tol = 1e-12;
+        assert!((o.beta0_rad - b0).abs() < tol && (o.beta1c_rad - b1c).abs() < tol);
+        assert!((o.beta1s_rad - b1s).abs() < tol && (o.betad_rad - bd).abs() < tol);
+        assert!(o.beta0_dot.abs() < tol && o.beta1c_dot.abs() < tol);
+        assert!(o.beta1s_dot.abs() < tol && o.betad_dot.abs() < tol);
+    }
+}
