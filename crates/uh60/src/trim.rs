@@ -700,6 +700,16 @@ pub enum TrimError {
 }
 
 impl TrimResult {
+    /// The trimmed state in the vehicle's own type (rotor on its periodic orbit at psi = 0).
+    pub fn vehicle_state(&self) -> crate::vehicle::VehicleState {
+        self.state.to_vehicle_state()
+    }
+
+    /// The trim controls in the vehicle's own type (radius rate zero).
+    pub fn vehicle_controls(&self) -> crate::vehicle::Controls {
+        self.inputs.to_controls()
+    }
+
     /// The result, or the reason it is not a trim.
     pub fn ensure_converged(&self) -> Result<&Self, TrimError> {
         if self.converged {
