@@ -305,6 +305,28 @@ impl Controller {
         })
     }
 
+    /// New gains, filter constants and limits while running; the states are kept (a filter's
+    /// state is its reference and rate, valid for any constants). The heave compensator and
+    /// the outer-loop switch are structural and stay as built.
+    pub fn set_tuning(&mut self, gains: Gains, options: Options) -> Result<(), FcsError> {
+        gains.validate()?;
+        options.validate()?;
+        let f = gains.filters;
+        self.roll_filter = SecondOrderFilter::new(f.roll);
+        self.pitch_filter = SecondOrderFilter::new(f.pitch);
+        self.heave_filter = FirstOrderFilter::new(f.heave_tau_s);
+        self.yaw_filter = FirstOrderFilter::new(f.yaw_tau_s);
+        self.vx_filter = FirstOrderFilter::new(f.ground_speed_tau_s);
+        self.vy_filter = FirstOrderFilter::new(f.ground_speed_tau_s);
+        self.gains = gains;
+        self.options = Options {
+            heave: self.options.heave,
+            outer_loop: self.options.outer_loop,
+            ..options
+        };
+        Ok(())
+    }
+
     /// Integrators and filters back to zero, saturation episodes closed.
     pub fn reset(&mut self) {
         self.state = ControllerState::default();

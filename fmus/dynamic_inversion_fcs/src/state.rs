@@ -1,0 +1,221 @@
+//! The model's FMU-state bytes (little-endian): every Real parameter and input in table order,
+//! the Integer, Boolean and String parameters, then, when running, the model file's text, the
+//! controller states, the saturation episodes and the held outputs. The FMI layer adds its own
+//! framing (version, length, checksum); this format still checks its own version, lengths and
+//! values so that bytes from another model or version are refused rather than misread. Keeping
+//! the model text makes the image self-contained: a restore does not depend on the file still
+//! being there or unchanged.
+
+use fcs::{ControllerState, Output, Signals, N_STATES};
+
+use crate::variables::{input_mut, parameter_mut, real_writables, start_values};
+use crate::{build_controller, DynamicInversionFcs, Running, Settings};
+
+const VERSION: u8 = 1;
+
+#[derive(Debug, thiserror::Error)]
+pub(crate) enum StateError {
+    #[error("DynamicInversionFCS state: truncated at byte {0}")]
+    Truncated(usize),
+    #[error("DynamicInversionFCS state: {0} bytes left over")]
+    Trailing(usize),
+    #[error("DynamicInversionFCS state: unknown format version {0}")]
+    Version(u8),
+    #[error("DynamicInversionFCS state: the number at byte {0} is not finite")]
+    NonFinite(usize),
+    #[error("DynamicInversionFCS state: byte {0} is not a boolean")]
+    Flag(usize),
+    #[error("DynamicInversionFCS state: the text at byte {0} is not UTF-8")]
+    Text(usize),
+    #[error("DynamicInversionFCS state: {0}")]
+    Invalid(#[from] fcs::FcsError),
+}
+
+struct Writer(Vec<u8>);
+
+impl Writer {
+    fn f64(&mut self, x: f64) {
+        self.0.extend_from_slice(&x.to_le_bytes());
+    }
+    fn flag(&mut self, b: bool) {
+        self.0.push(u8::from(b));
+    }
+    fn text(&mut self, s: &str) {
+        let len = u32::try_from(s.len()).unwrap_or(u32::MAX);
+        self.0.extend_from_slice(&len.to_le_bytes());
+        self.0.extend_from_slice(&s.as_bytes()[..len as usize]);
+    }
+}
+
+fn signal_values(s: &Signals) -> impl Iterator<Item = f64> + '_ {
+    s.inner_command
+        .iter()
+        .chain(&s.reference)
+        .chain(&s.error)
+        .chain(&s.pseudo_command)
+        .chain(&s.ground_speed_reference)
+        .chain(&s.ground_speed_error)
+        .chain(std::iter::once(&s.omega_error_rad_per_s))
+        .chain(&s.unlimited_pct)
+        .copied()
+}
+
+/// Number of f64 in [`Signals`].
+const N_SIGNALS: usize = 4 + 4 + 4 + 5 + 2 + 2 + 1 + 5;
+
+pub(crate) fn encode(m: &DynamicInversionFcs) -> Vec<u8> {
+    let mut w = Writer(Vec::with_capacity(1024));
+    w.0.push(VERSION);
+    let mut s = m.settings.clone();
+    let mut i = m.inputs;
+    for r in real_writables() {
+        let x = parameter_mut(&mut s, r)
+            .map(|x| *x)
+            .or_else(|| input_mut(&mut i, r).map(|x| *x))
+            .unwrap_or(f64::NAN);
+        w.f64(x);
+    }
+    w.0.extend_from_slice(&m.settings.heave_compensator.to_le_bytes());
+    w.flag(m.settings.options.outer_loop);
+    w.flag(m.settings.options.anti_windup);
+    w.text(&m.settings.model_file);
+    w.flag(m.running.is_some());
+    if let Some(run) = &m.running {
+        w.text(&run.model_json);
+        for x in run.controller.state().to_array() {
+            w.f64(x);
+        }
+        for b in run.controller.saturated() {
+            w.flag(b);
+        }
+        let o = &run.output;
+        for x in o.sticks_pct {
+            w.f64(x);
+        }
+        for b in o.saturated {
+            w.flag(b);
+        }
+        for x in signal_values(&o.signals) {
+            w.f64(x);
+        }
+    }
+    w.0
+}
+
+struct Reader<'a> {
+    bytes: &'a [u8],
+    at: usize,
+}
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize) -> Result<&'a [u8], StateError> {
+        let end = self
+            .at
+            .checked_add(n)
+            .filter(|&e| e <= self.bytes.len())
+            .ok_or(StateError::Truncated(self.at))?;
+        let s = &self.bytes[self.at..end];
+        self.at = end;
+        Ok(s)
+    }
+    fn array<const N: usize>(&mut self) -> Result<[u8; N], StateError> {
+        let mut a = [0u8; N];
+        a.copy_from_slice(self.take(N)?);
+        Ok(a)
+    }
+    fn f64(&mut self) -> Result<f64, StateError> {
+        let at = self.at;
+        let x = f64::from_le_bytes(self.array()?);
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            Err(StateError::NonFinite(at))
+        }
+    }
+    fn flag(&mut self) -> Result<bool, StateError> {
+        let at = self.at;
+        match self.array::<1>()?[0] {
+            0 => Ok(false),
+            1 => Ok(true),
+            _ => Err(StateError::Flag(at)),
+        }
+    }
+    fn text(&mut self) -> Result<String, StateError> {
+        let len = u32::from_le_bytes(self.array()?) as usize;
+        let at = self.at;
+        let raw = self.take(len)?;
+        String::from_utf8(raw.to_vec()).map_err(|_| StateError::Text(at))
+    }
+}
+
+pub(crate) fn decode(bytes: &[u8]) -> Result<(Settings, fcs::Inputs, Option<Running>), StateError> {
+    let mut r = Reader { bytes, at: 0 };
+    let version = r.array::<1>()?[0];
+    if version != VERSION {
+        return Err(StateError::Version(version));
+    }
+    let (mut s, mut i) = start_values();
+    for vr in real_writables() {
+        let x = r.f64()?;
+        if let Some(p) = parameter_mut(&mut s, vr) {
+            *p = x;
+        } else if let Some(p) = input_mut(&mut i, vr) {
+            *p = x;
+        }
+    }
+    s.heave_compensator = i32::from_le_bytes(r.array()?);
+    fcs::HeaveCompensator::try_from(s.heave_compensator)?;
+    s.options.outer_loop = r.flag()?;
+    s.options.anti_windup = r.flag()?;
+    s.model_file = r.text()?;
+    let running = if r.flag()? {
+        let model_json = r.text()?;
+        let mut controller = build_controller(&s, &model_json)?;
+        let mut a = [0.0; N_STATES];
+        for x in &mut a {
+            *x = r.f64()?;
+        }
+        let mut saturated = [false; 5];
+        for b in &mut saturated {
+            *b = r.flag()?;
+        }
+        controller.set_state(ControllerState::from_array(&a), saturated);
+        let mut output = Output::default();
+        for x in &mut output.sticks_pct {
+            *x = r.f64()?;
+        }
+        for b in &mut output.saturated {
+            *b = r.flag()?;
+        }
+        let mut v = [0.0; N_SIGNALS];
+        for x in &mut v {
+            *x = r.f64()?;
+        }
+        let sg = &mut output.signals;
+        let mut it = v.into_iter();
+        for dst in sg
+            .inner_command
+            .iter_mut()
+            .chain(&mut sg.reference)
+            .chain(&mut sg.error)
+            .chain(&mut sg.pseudo_command)
+            .chain(&mut sg.ground_speed_reference)
+            .chain(&mut sg.ground_speed_error)
+            .chain(std::iter::once(&mut sg.omega_error_rad_per_s))
+            .chain(&mut sg.unlimited_pct)
+        {
+            *dst = it.next().unwrap_or_default();
+        }
+        Some(Running {
+            controller,
+            model_json,
+            output,
+        })
+    } else {
+        None
+    };
+    if r.at != bytes.len() {
+        return Err(StateError::Trailing(bytes.len() - r.at));
+    }
+    Ok((s, i, running))
+}
