@@ -315,20 +315,15 @@ impl Model for DynamicInversionFcs {
             Err(e) => return StepOutcome::Error(format!("t = {t} s: {e}")),
         };
         run.output = report.output;
-        for j in 0..5 {
+        for (j, name) in STICK_NAMES.iter().enumerate() {
             if report.saturation_began[j] {
                 log.event(&format!(
-                    "t = {t} s: {} saturated (unlimited {:.3} %, limited to {:.3} %)",
-                    STICK_NAMES[j],
-                    report.output.signals.unlimited_pct[j],
-                    report.output.sticks_pct[j]
+                    "t = {t} s: {name} saturated (unlimited {:.3} %, limited to {:.3} %)",
+                    report.output.signals.unlimited_pct[j], report.output.sticks_pct[j]
                 ));
             }
             if report.saturation_ended[j] {
-                log.event(&format!(
-                    "t = {t} s: {} back within its limits",
-                    STICK_NAMES[j]
-                ));
+                log.event(&format!("t = {t} s: {name} back within its limits"));
             }
         }
         StepOutcome::Complete
