@@ -12,6 +12,7 @@
 //! exact discretisation), [`compensator`] (integrators), [`inversion`] (the precomputed model),
 //! [`outer_loop`], [`governor`], [`controller`] (the law, continuous and discrete), [`gains`].
 
+pub mod analysis;
 pub mod compensator;
 pub mod controller;
 mod error;
