@@ -964,12 +964,6 @@ pub fn trim<M: FlightModel + ?Sized>(
         inputs.throttle_pct = erep.x[0];
         base.engine[1] = erep.x[1];
         base.engine[2] = erep.x[2];
-        if !erep.converged() {
-            message.push_str(&format!(
-                "engine equilibrium not found ({:?}); ",
-                erep.outcome
-            ));
-        }
 
         // Final evaluation with everything in place.
         let orbit = setup
@@ -1018,7 +1012,14 @@ pub fn trim<M: FlightModel + ?Sized>(
         ));
     }
     if !engine_ok {
-        message.push_str("engine not in equilibrium; ");
+        if inputs.throttle_pct >= 100.0 - 1e-9 {
+            message.push_str(&format!(
+                "engine not in equilibrium: full throttle cannot supply the {:.0} kW the drive train needs; ",
+                orbit.observed.load_power_w / 1e3
+            ));
+        } else {
+            message.push_str("engine not in equilibrium; ");
+        }
     }
     let mut state = orbit.start;
     state.rotor.psi = 0.0;
