@@ -80,6 +80,9 @@ pub struct Inputs {
     pub commands: Commands,
 }
 
+/// Smallest `cos(theta) cos(phi)` the heave conversion divides by (cos 84 deg).
+pub const MIN_HEAVE_PROJECTION: f64 = 0.1;
+
 /// Number of controller states (filters and integrators).
 pub const N_STATES: usize = 16;
 
@@ -446,7 +449,9 @@ impl Controller {
             }
         };
         let (cos_theta, cos_phi) = (m.theta_rad.cos(), m.phi_rad.cos());
-        let heave_scale = 1.0 / (cos_theta * cos_phi);
+        // Beyond 84 deg of combined bank and pitch the conversion is held at its value there
+        // (the body w axis no longer reaches V_Z; an unbounded gain would only saturate sticks).
+        let heave_scale = 1.0 / (cos_theta * cos_phi).max(MIN_HEAVE_PROJECTION);
         // theta' at trim is zero, so the model's increment is theta' itself.
         let theta_dot = att_rates[1];
         let nu_w = (-nu_vz + m.u_m_per_s * theta_dot * cos_theta) * heave_scale;

@@ -173,3 +173,23 @@ fn heave_pii_option_is_used() {
         assert_eq!(i32::from(opt), if kp == 1.0 { 1 } else { 2 });
     }
 }
+
+#[test]
+fn heave_conversion_stays_finite_at_extreme_attitude() {
+    let p = cruise_plant();
+    let model = InversionModel::from_linear_model(&p.linear_model()).unwrap();
+    let c = Controller::new(model, Gains::default(), Options::default()).unwrap();
+    let l = Loop {
+        dx: Default::default(),
+        dh_m: 0.0,
+        ctrl: Default::default(),
+    };
+    let mut inp = inputs(&p, &l, Commands::default(), p.radius0_m);
+    inp.measurements.phi_rad = std::f64::consts::FRAC_PI_2;
+    inp.measurements.ground_speed_vertical_m_per_s = -1.0;
+    let ev = c.evaluate(&l.ctrl, &inp);
+    assert!(ev.output.sticks_pct.iter().all(|s| s.is_finite()));
+    // nu_w = -nu_VZ / 0.1 (the held projection), with nu_VZ = K_P e = 1.1 * 1.
+    let nu = ev.output.signals.pseudo_command;
+    assert!((nu[3] - (-nu[2] / fcs::controller::MIN_HEAVE_PROJECTION)).abs() < 1e-12);
+}
