@@ -189,7 +189,7 @@ impl Model for DynamicInversionFcs {
             .ok_or_else(|| format!("no Real variable with value reference {r}").into())
     }
 
-    fn set_real(&mut self, r: u32, value: f64, _log: &Logger) -> Result<(), ModelError> {
+    fn set_real(&mut self, r: u32, value: f64, log: &Logger) -> Result<(), ModelError> {
         let name = VARIABLES.iter().find(|v| v.vr == r).map_or("?", |v| v.name);
         let value = finite(name, value)?;
         if let Some(x) = variables::input_mut(&mut self.inputs, r) {
@@ -207,6 +207,7 @@ impl Model for DynamicInversionFcs {
             run.controller
                 .set_tuning(next.gains, next.options)
                 .map_err(error)?;
+            log.debug(&format!("{name} = {value} applied from the next step"));
         }
         self.settings = next;
         Ok(())
@@ -297,6 +298,14 @@ impl Model for DynamicInversionFcs {
             } else {
                 "off"
             },
+        ));
+        let model = controller.model();
+        let (vx0, vy0, vz0) = model.ground_speed_trim_m_per_s;
+        log.debug(&format!(
+            "initialised: trim state [u v w p q r phi theta] = {:?}, radius {} m, ground speeds ({vx0}, {vy0}, {vz0}) m/s; sticks {:?} %",
+            model.x_trim.as_slice(),
+            model.radius_trim_m,
+            output.sticks_pct
         ));
         self.running = Some(Running {
             controller,
