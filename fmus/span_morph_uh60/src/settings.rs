@@ -1,0 +1,345 @@
+//! Parameter and input values as the master set them, each checked finite on the way in, and the
+//! library objects built from them (vehicle configuration, environment, trim request).
+
+use crate::{start, vr};
+use fmi2::ModelError;
+use uh60::units::IN_TO_M;
+use uh60::vehicle::{Controls, Environment, VehicleConfig};
+use uh60::Vec3;
+
+/// The five pilot inputs and the radius, as last set by the master.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InputValues {
+    pub lateral_pct: f64,
+    pub longitudinal_pct: f64,
+    pub collective_pct: f64,
+    pub pedal_pct: f64,
+    pub throttle_pct: f64,
+    pub radius_m: f64,
+}
+
+impl InputValues {
+    /// Vehicle controls at a radius and radius rate (already clamped by the caller).
+    #[must_use]
+    pub fn controls(&self, radius_m: f64, radius_dot_m_per_s: f64) -> Controls {
+        Controls {
+            lateral_pct: self.lateral_pct,
+            longitudinal_pct: self.longitudinal_pct,
+            collective_pct: self.collective_pct,
+            pedal_pct: self.pedal_pct,
+            throttle_pct: self.throttle_pct,
+            radius_m,
+            radius_dot_m_per_s,
+        }
+    }
+
+    pub(crate) fn as_array(&self) -> [f64; 6] {
+        [
+            self.lateral_pct,
+            self.longitudinal_pct,
+            self.collective_pct,
+            self.pedal_pct,
+            self.throttle_pct,
+            self.radius_m,
+        ]
+    }
+
+    pub(crate) fn from_array(a: &[f64; 6]) -> Self {
+        Self {
+            lateral_pct: a[0],
+            longitudinal_pct: a[1],
+            collective_pct: a[2],
+            pedal_pct: a[3],
+            throttle_pct: a[4],
+            radius_m: a[5],
+        }
+    }
+}
+
+/// Untrimmed start values (`initial.*`), used when `trim.enabled` is false.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InitialValues {
+    pub u_m_per_s: f64,
+    pub v_m_per_s: f64,
+    pub w_m_per_s: f64,
+    pub p_rad_per_s: f64,
+    pub q_rad_per_s: f64,
+    pub r_rad_per_s: f64,
+    pub phi_rad: f64,
+    pub theta_rad: f64,
+    pub omega_rad_per_s: f64,
+    pub beta0_rad: f64,
+    pub lambda0: f64,
+    pub fuel_flow_kg_per_s: f64,
+    pub engine_torque_nm: f64,
+}
+
+/// Every parameter (the fixed part of an experiment).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Parameters {
+    pub airspeed_m_per_s: f64,
+    pub flight_path_angle_rad: f64,
+    pub heading_rad: f64,
+    pub sideslip_rad: f64,
+    pub turn_rate_rad_per_s: f64,
+    pub altitude_m: f64,
+    pub trim_radius_m: f64,
+    pub gross_weight_kg: f64,
+    pub cg_station_m: f64,
+    pub cg_waterline_m: f64,
+    pub cg_buttline_m: f64,
+    pub temperature_offset_k: f64,
+    pub sub_step_s: f64,
+    pub trim_enabled: bool,
+    pub initial: InitialValues,
+}
+
+/// Number of Real parameters (the state bytes store them in [`Parameters::reals`] order).
+pub const N_REAL_PARAMETERS: usize = 25;
+
+impl Parameters {
+    #[must_use]
+    pub fn from_start_values() -> Self {
+        Self {
+            airspeed_m_per_s: start::TRIM_AIRSPEED,
+            flight_path_angle_rad: start::TRIM_FLIGHT_PATH_ANGLE,
+            heading_rad: start::TRIM_HEADING,
+            sideslip_rad: start::TRIM_SIDESLIP,
+            turn_rate_rad_per_s: start::TRIM_TURN_RATE,
+            altitude_m: start::TRIM_ALTITUDE,
+            trim_radius_m: start::TRIM_RADIUS,
+            gross_weight_kg: start::MASS_GROSS_WEIGHT,
+            cg_station_m: start::MASS_CG_STATION,
+            cg_waterline_m: start::MASS_CG_WATERLINE,
+            cg_buttline_m: start::MASS_CG_BUTTLINE,
+            temperature_offset_k: start::ENVIRONMENT_TEMPERATURE_OFFSET,
+            sub_step_s: start::INTEGRATION_SUB_STEP,
+            trim_enabled: start::TRIM_ENABLED,
+            initial: InitialValues {
+                u_m_per_s: start::INITIAL_U,
+                v_m_per_s: start::INITIAL_V,
+                w_m_per_s: start::INITIAL_W,
+                p_rad_per_s: start::INITIAL_P,
+                q_rad_per_s: start::INITIAL_Q,
+                r_rad_per_s: start::INITIAL_R,
+                phi_rad: start::INITIAL_PHI,
+                theta_rad: start::INITIAL_THETA,
+                omega_rad_per_s: start::INITIAL_OMEGA,
+                beta0_rad: start::INITIAL_BETA0,
+                lambda0: start::INITIAL_LAMBDA0,
+                fuel_flow_kg_per_s: start::INITIAL_FUEL_FLOW,
+                engine_torque_nm: start::INITIAL_ENGINE_TORQUE,
+            },
+        }
+    }
+
+    /// The Real parameter a value reference names, mutably; `None` if it is not one.
+    fn real_mut(&mut self, vr: u32) -> Option<&mut f64> {
+        let i = &mut self.initial;
+        Some(match vr {
+            vr::TRIM_AIRSPEED => &mut self.airspeed_m_per_s,
+            vr::TRIM_FLIGHT_PATH_ANGLE => &mut self.flight_path_angle_rad,
+            vr::TRIM_HEADING => &mut self.heading_rad,
+            vr::TRIM_SIDESLIP => &mut self.sideslip_rad,
+            vr::TRIM_TURN_RATE => &mut self.turn_rate_rad_per_s,
+            vr::TRIM_ALTITUDE => &mut self.altitude_m,
+            vr::TRIM_RADIUS => &mut self.trim_radius_m,
+            vr::MASS_GROSS_WEIGHT => &mut self.gross_weight_kg,
+            vr::MASS_CG_STATION => &mut self.cg_station_m,
+            vr::MASS_CG_WATERLINE => &mut self.cg_waterline_m,
+            vr::MASS_CG_BUTTLINE => &mut self.cg_buttline_m,
+            vr::ENVIRONMENT_TEMPERATURE_OFFSET => &mut self.temperature_offset_k,
+            vr::INTEGRATION_SUB_STEP => &mut self.sub_step_s,
+            vr::INITIAL_U => &mut i.u_m_per_s,
+            vr::INITIAL_V => &mut i.v_m_per_s,
+            vr::INITIAL_W => &mut i.w_m_per_s,
+            vr::INITIAL_P => &mut i.p_rad_per_s,
+            vr::INITIAL_Q => &mut i.q_rad_per_s,
+            vr::INITIAL_R => &mut i.r_rad_per_s,
+            vr::INITIAL_PHI => &mut i.phi_rad,
+            vr::INITIAL_THETA => &mut i.theta_rad,
+            vr::INITIAL_OMEGA => &mut i.omega_rad_per_s,
+            vr::INITIAL_BETA0 => &mut i.beta0_rad,
+            vr::INITIAL_LAMBDA0 => &mut i.lambda0,
+            vr::INITIAL_FUEL_FLOW => &mut i.fuel_flow_kg_per_s,
+            vr::INITIAL_ENGINE_TORQUE => &mut i.engine_torque_nm,
+            _ => return None,
+        })
+    }
+
+    /// Value of a Real parameter; `None` if `vr` is not one.
+    #[must_use]
+    pub fn get_real(&self, vr: u32) -> Option<f64> {
+        let mut copy = *self;
+        copy.real_mut(vr).map(|x| *x)
+    }
+
+    /// Sets a Real parameter after checking its value; `Ok(false)` if `vr` is not a parameter.
+    pub fn set_real(&mut self, vr: u32, value: f64) -> Result<bool, ModelError> {
+        let Some(slot) = self.real_mut(vr) else {
+            return Ok(false);
+        };
+        if !value.is_finite() {
+            return Err(ModelError::Error(format!(
+                "{} = {value} refused: not finite",
+                crate::name_of(vr)
+            )));
+        }
+        let positive = matches!(
+            vr,
+            vr::MASS_GROSS_WEIGHT | vr::INTEGRATION_SUB_STEP | vr::TRIM_RADIUS
+        );
+        if positive && value <= 0.0 {
+            return Err(ModelError::Error(format!(
+                "{} = {value} refused: must be positive",
+                crate::name_of(vr)
+            )));
+        }
+        if vr == vr::TRIM_AIRSPEED && value < 0.0 {
+            return Err(ModelError::Error(format!(
+                "trim.airspeed = {value} refused: must not be negative"
+            )));
+        }
+        *slot = value;
+        Ok(true)
+    }
+
+    /// The Real parameters in a fixed order (state bytes).
+    pub(crate) fn reals(&self) -> [f64; N_REAL_PARAMETERS] {
+        let i = &self.initial;
+        [
+            self.airspeed_m_per_s,
+            self.flight_path_angle_rad,
+            self.heading_rad,
+            self.sideslip_rad,
+            self.turn_rate_rad_per_s,
+            self.altitude_m,
+            self.trim_radius_m,
+            self.gross_weight_kg,
+            self.cg_station_m,
+            self.cg_waterline_m,
+            self.cg_buttline_m,
+            self.temperature_offset_k,
+            i.u_m_per_s,
+            i.v_m_per_s,
+            i.w_m_per_s,
+            i.p_rad_per_s,
+            i.q_rad_per_s,
+            i.r_rad_per_s,
+            i.phi_rad,
+            i.theta_rad,
+            i.omega_rad_per_s,
+            i.beta0_rad,
+            i.lambda0,
+            i.fuel_flow_kg_per_s,
+            i.engine_torque_nm,
+        ]
+    }
+
+    pub(crate) fn from_reals(
+        a: &[f64; N_REAL_PARAMETERS],
+        sub_step_s: f64,
+        trim_enabled: bool,
+    ) -> Self {
+        Self {
+            airspeed_m_per_s: a[0],
+            flight_path_angle_rad: a[1],
+            heading_rad: a[2],
+            sideslip_rad: a[3],
+            turn_rate_rad_per_s: a[4],
+            altitude_m: a[5],
+            trim_radius_m: a[6],
+            gross_weight_kg: a[7],
+            cg_station_m: a[8],
+            cg_waterline_m: a[9],
+            cg_buttline_m: a[10],
+            temperature_offset_k: a[11],
+            sub_step_s,
+            trim_enabled,
+            initial: InitialValues {
+                u_m_per_s: a[12],
+                v_m_per_s: a[13],
+                w_m_per_s: a[14],
+                p_rad_per_s: a[15],
+                q_rad_per_s: a[16],
+                r_rad_per_s: a[17],
+                phi_rad: a[18],
+                theta_rad: a[19],
+                omega_rad_per_s: a[20],
+                beta0_rad: a[21],
+                lambda0: a[22],
+                fuel_flow_kg_per_s: a[23],
+                engine_torque_nm: a[24],
+            },
+        }
+    }
+
+    /// The study configuration with this gross weight and CG (inertias of the study set).
+    #[must_use]
+    pub fn vehicle_config(&self) -> VehicleConfig {
+        let mut c = VehicleConfig::study();
+        c.gross_weight_kg = self.gross_weight_kg;
+        c.cg_fs_in = self.cg_station_m / IN_TO_M;
+        c.cg_wl_in = self.cg_waterline_m / IN_TO_M;
+        c.cg_bl_in = self.cg_buttline_m / IN_TO_M;
+        c
+    }
+
+    /// Still air at the trim altitude (the NED origin) with the temperature offset.
+    #[must_use]
+    pub fn environment(&self) -> Environment {
+        Environment {
+            altitude_m: self.altitude_m,
+            temperature_offset_k: self.temperature_offset_k,
+            wind_ned_m_per_s: Vec3::zeros(),
+        }
+    }
+}
+
+impl InputValues {
+    #[must_use]
+    pub fn from_start_values() -> Self {
+        Self {
+            lateral_pct: start::STICK_LATERAL,
+            longitudinal_pct: start::STICK_LONGITUDINAL,
+            collective_pct: start::STICK_COLLECTIVE,
+            pedal_pct: start::PEDAL,
+            throttle_pct: start::THROTTLE,
+            radius_m: start::ROTOR_RADIUS,
+        }
+    }
+
+    fn real_mut(&mut self, vr: u32) -> Option<&mut f64> {
+        Some(match vr {
+            vr::STICK_LATERAL => &mut self.lateral_pct,
+            vr::STICK_LONGITUDINAL => &mut self.longitudinal_pct,
+            vr::STICK_COLLECTIVE => &mut self.collective_pct,
+            vr::PEDAL => &mut self.pedal_pct,
+            vr::THROTTLE => &mut self.throttle_pct,
+            vr::ROTOR_RADIUS => &mut self.radius_m,
+            _ => return None,
+        })
+    }
+
+    #[must_use]
+    pub fn get_real(&self, vr: u32) -> Option<f64> {
+        let mut copy = *self;
+        copy.real_mut(vr).map(|x| *x)
+    }
+
+    /// Sets an input; a NaN or infinite value is refused and nothing changes.
+    /// `Ok(false)` if `vr` is not an input.
+    pub fn set_real(&mut self, vr: u32, value: f64) -> Result<bool, ModelError> {
+        let Some(slot) = self.real_mut(vr) else {
+            return Ok(false);
+        };
+        if !value.is_finite() {
+            return Err(ModelError::Error(format!(
+                "input {} = {value} refused: not finite (state unchanged)",
+                crate::name_of(vr)
+            )));
+        }
+        *slot = value;
+        Ok(true)
+    }
+}
