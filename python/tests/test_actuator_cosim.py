@@ -9,9 +9,14 @@ Tolerances, and why:
   in it.
 - RATE_LIMITED_TOL_M = 1e-9 m while the rate limit acts: the output is then a sum of up to 3600
   steps of rate*h, each rounded (3600 * 2.2e-16 * 9 m ~ 7e-12 m); 1e-9 m bounds that with margin.
+- Communication times: fmpy and libcosim pass k*h (to ~3e-14 s); ecos accumulates t += h and
+  drifts by up to 7e-12 s after 3600 steps (measured), i.e. at most 6e-13 m of radius at the
+  fastest profile here (0.08 m/s): still inside RADIUS_TOL_M.
 - RATE_TOL_M_PER_S = 2 * RADIUS_TOL_M / h between masters: a rate formed as a change over one
-  step divides the radius round-off by h (seen: ecos accumulates its time as t += h, so its
-  communication points drift by ulps from k*h and a ramp corner moves by ~1e-14 m).
+  step divides the radius round-off by h. At the corners of a linear ramp the derivative jumps,
+  and ecos's drifting time lands an ulp before the corner where the others land on it; the FMU
+  takes a communication point within round-off of a corner as the corner, so the rates agree
+  there too, and the comparison covers every sample.
 - The radius rate may be the analytic derivative or the change over the last step divided by h;
   the two differ by at most h * max|d2R/dt2| / 2 (Taylor), so the rate is checked against the
   finite difference of the radius within h * max|d2R/dt2| + 1e-9 m/s.
@@ -31,8 +36,11 @@ STOP_S = 180.0
 RADIUS_TOL_M = 1e-12
 RATE_LIMITED_TOL_M = 1e-9
 RATE_TOL_M_PER_S = 2 * RADIUS_TOL_M / STEP_S
-TOLERANCES = {"rotor.radius": RADIUS_TOL_M, "profile.commandedRadius": RADIUS_TOL_M,
-              "rotor.radiusRate": RATE_TOL_M_PER_S}  # fmt: skip
+TOLERANCES = {
+    "rotor.radius": RADIUS_TOL_M,
+    "profile.commandedRadius": RADIUS_TOL_M,
+    "rotor.radiusRate": RATE_TOL_M_PER_S,
+}
 
 # The spec's start values (fmi.md / task contract), in SI units: 26.8 ft, 22.8 ft, 31.5 ft.
 SPEC_STARTS = {
@@ -48,8 +56,11 @@ SPEC_STARTS = {
 
 CASES = {
     "defaults": {},  # 60 s smooth retraction 26.8 -> 22.8 ft from 30 s
-    "extend-linear-30s": {"profile.targetRadius": 9.6012, "profile.duration": 30.0,
-                          "profile.shape": 1},  # fmt: skip
+    "extend-linear-30s": {
+        "profile.targetRadius": 9.6012,
+        "profile.duration": 30.0,
+        "profile.shape": 1,
+    },
     "retract-smooth-early": {"profile.startTime": 10.0, "profile.duration": 45.0},
 }
 
@@ -58,6 +69,19 @@ def step_rows(rows: dict) -> dict:
     """Rows at communication points after the start (fmpy also records the start time)."""
     keep = rows["time"] > 0.0
     return {k: v[keep] for k, v in rows.items()}
+
+
+def assert_masters_agree(runs_by_master: dict) -> None:
+    ref = runs_by_master["fmpy"]
+    for master, other in runs_by_master.items():
+        for name, tol in TOLERANCES.items():
+            np.testing.assert_allclose(
+                other[name],
+                ref[name],
+                rtol=0,
+                atol=tol,
+                err_msg=f"{master} vs fmpy: {name}",
+            )
 
 
 def expected_radius(profile: Profile, times: np.ndarray) -> np.ndarray:
@@ -113,12 +137,10 @@ def test_radius_rate_is_the_derivative(master: str, case: str, actuator_fmu) -> 
 
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_masters_agree(case: str, actuator_fmu) -> None:
-    ref = step_rows(runs.fmu_run("fmpy", actuator_fmu, CASES[case], STEP_S, STOP_S))
-    for master in MASTERS[1:]:
-        other = step_rows(runs.fmu_run(master, actuator_fmu, CASES[case], STEP_S, STOP_S))
-        for name, tol in TOLERANCES.items():
-            np.testing.assert_allclose(other[name], ref[name], rtol=0, atol=tol,
-                                       err_msg=f"{master} vs fmpy: {name}")  # fmt: skip
+    by_master = {
+        m: step_rows(runs.fmu_run(m, actuator_fmu, CASES[case], STEP_S, STOP_S)) for m in MASTERS
+    }
+    assert_masters_agree(by_master)
 
 
 @pytest.mark.parametrize("master", MASTERS)
@@ -132,8 +154,9 @@ def test_rate_limit_closed_form(master: str, actuator_fmu) -> None:
     t = rows["time"]
     want = np.array([rate_limited_linear_radius_m(profile, rate, ti) for ti in t])
     np.testing.assert_allclose(rows["rotor.radius"], want, rtol=0, atol=RATE_LIMITED_TOL_M)
-    np.testing.assert_allclose(rows["profile.commandedRadius"], expected_radius(profile, t),
-                               rtol=0, atol=RADIUS_TOL_M)  # fmt: skip
+    np.testing.assert_allclose(
+        rows["profile.commandedRadius"], expected_radius(profile, t), rtol=0, atol=RADIUS_TOL_M
+    )
     limiting = (t > profile.start_time_s + STEP_S) & (want > profile.target_radius_m + 1e-6)
     assert limiting.sum() > 1000, "the limit must act over a long stretch for this test to bite"
     np.testing.assert_allclose(rows["rotor.radiusRate"][limiting], -rate, rtol=0, atol=1e-9)
