@@ -3,6 +3,7 @@
 
 use crate::settings::{InputValues, Parameters};
 use uh60::rotor::RotorState;
+use uh60::trim::{trim, LateralConstraint, TrimOptions, TrimRequest};
 use uh60::vehicle::{RotorModel, Vehicle, VehicleState};
 
 /// What the trim found (published as the `trim.*` outputs).
@@ -73,9 +74,79 @@ pub fn trimmed<R: RotorModel>(
 }
 
 fn library_trim<R: RotorModel>(
-    _vehicle: &Vehicle<R>,
-    _p: &Parameters,
-    _radius_m: f64,
+    vehicle: &Vehicle<R>,
+    p: &Parameters,
+    radius_m: f64,
 ) -> Result<InitialPoint, String> {
-    Err("the vehicle trim is not available in this build".into())
+    let request = TrimRequest {
+        airspeed_m_per_s: p.airspeed_m_per_s,
+        flight_path_angle_rad: p.flight_path_angle_rad,
+        lateral: LateralConstraint::Sideslip {
+            sideslip_rad: p.sideslip_rad,
+        },
+        heading_rad: p.heading_rad,
+        turn_rate_rad_per_s: p.turn_rate_rad_per_s,
+        altitude_m: p.altitude_m,
+        temperature_offset_k: p.temperature_offset_k,
+        radius_m,
+    };
+    let options = TrimOptions::default();
+    let result = trim(vehicle, &request, &options).map_err(|e| e.to_string())?;
+    let mut state = result.state.to_vehicle_state();
+    // The run starts at the origin of its NED frame (altitude trim.altitude).
+    state.body.north_m = 0.0;
+    state.body.east_m = 0.0;
+    state.body.down_m = 0.0;
+    let r = &result.residual;
+    let linear = r[..3]
+        .iter()
+        .map(|a| a.abs() / options.linear_tolerance_m_per_s2);
+    let angular = r[3..6]
+        .iter()
+        .map(|a| a.abs() / options.angular_tolerance_rad_per_s2);
+    let residual =
+        linear.chain(angular).fold(
+            0.0,
+            |m: f64, x| {
+                if x.is_nan() {
+                    f64::INFINITY
+                } else {
+                    m.max(x)
+                }
+            },
+        );
+    let u = &result.inputs;
+    let sticks_pct = [
+        u.lateral_pct,
+        u.longitudinal_pct,
+        u.collective_pct,
+        u.pedal_pct,
+        u.throttle_pct,
+    ];
+    Ok(InitialPoint {
+        state,
+        inputs: InputValues {
+            lateral_pct: u.lateral_pct,
+            longitudinal_pct: u.longitudinal_pct,
+            collective_pct: u.collective_pct,
+            pedal_pct: u.pedal_pct,
+            throttle_pct: u.throttle_pct,
+            radius_m,
+        },
+        trim: TrimInfo {
+            sticks_pct,
+            phi_rad: result.phi_rad,
+            theta_rad: result.theta_rad,
+            // Finite in the published outputs and the state bytes: a non-finite residual is
+            // reported as the largest number.
+            residual: if residual.is_finite() {
+                residual
+            } else {
+                f64::MAX
+            },
+            iterations: i32::try_from(result.iterations).unwrap_or(i32::MAX),
+            converged: result.converged,
+        },
+        message: result.message,
+    })
 }

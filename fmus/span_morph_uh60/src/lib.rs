@@ -16,15 +16,15 @@
 //!   residual in the log.
 //! - Inputs: NaN or infinite values are refused (fmi2Error), nothing changes.
 
-mod initial;
+pub mod initial;
 pub mod outputs;
-mod plant;
+pub mod plant;
 pub mod settings;
 pub mod state;
 pub mod stepping;
 
 pub use initial::{InitialPoint, TrimInfo};
-pub use plant::Plant;
+pub use plant::{Plant, Uh60Rotor, HARD_FLAP_STOP_MARGIN_RAD};
 
 use fmi2::{InstanceContext, Logger, Model, ModelError, StepOutcome, Variable};
 use settings::{InputValues, Parameters};
@@ -341,3 +341,8 @@ impl<R: Plant> Model for Uh60Fmu<R> {
         Ok(())
     }
 }
+
+/// The shipped FMU: the vehicle with the library's blade-element main rotor.
+pub type SpanMorphUH60 = Uh60Fmu<Uh60Rotor>;
+
+fmi2::export_fmu!(SpanMorphUH60);

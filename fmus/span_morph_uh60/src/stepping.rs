@@ -8,12 +8,10 @@
 
 use crate::initial::TrimInfo;
 use crate::outputs::Published;
+use crate::plant::Plant;
 use crate::settings::InputValues;
 use uh60::vehicle::{AccelEstimate, Environment, RotorModel, Vehicle, VehicleState};
 
-/// Flap angle beyond the stop at which a step is refused: a blade this far through its stop is a
-/// hard hit the rigid-blade model cannot represent (stop contact is only flagged), rad.
-pub const HARD_FLAP_STOP_MARGIN_RAD: f64 = 2.0 * std::f64::consts::PI / 180.0;
 /// Rotor speed below this fraction of nominal is a collapse (no recovery in the model's range).
 pub const ROTOR_SPEED_COLLAPSE_RATIO: f64 = 0.5;
 /// Rotor speed above this fraction of nominal is a runaway overspeed.
@@ -58,7 +56,7 @@ pub fn sub_step_count(h: f64, dt: f64) -> usize {
 
 /// Why a state is beyond what the model represents, if it is.
 #[must_use]
-pub fn out_of_bounds<R: RotorModel>(vehicle: &Vehicle<R>, x: &VehicleState) -> Option<String> {
+pub fn out_of_bounds<R: Plant>(vehicle: &Vehicle<R>, x: &VehicleState) -> Option<String> {
     if let Some(i) = x.to_vec().iter().position(|v| !v.is_finite()) {
         return Some(format!("state {} is not finite", VehicleState::NAMES[i]));
     }
@@ -77,13 +75,14 @@ pub fn out_of_bounds<R: RotorModel>(vehicle: &Vehicle<R>, x: &VehicleState) -> O
             100.0 * omega / nominal
         ));
     }
-    let limit = layout.flap_stop_rad + HARD_FLAP_STOP_MARGIN_RAD;
-    if let Some(k) = x.rotor.beta.iter().position(|b| b.abs() > limit) {
+    let (down, up) = vehicle.main_rotor().hard_flap_limits_rad();
+    if let Some(k) = x.rotor.beta.iter().position(|b| *b < down || *b > up) {
         return Some(format!(
-            "blade {} hit its flap stop hard: beta = {:.2} deg (stop {:.2} deg)",
+            "blade {} hit its flap stop hard: beta = {:.2} deg (limits {:.2} to {:.2} deg)",
             k + 1,
             x.rotor.beta[k].to_degrees(),
-            layout.flap_stop_rad.to_degrees()
+            down.to_degrees(),
+            up.to_degrees()
         ));
     }
     if x.body.theta.abs() > MAX_PITCH_ATTITUDE_RAD {
@@ -122,7 +121,7 @@ impl Running {
 
     /// Advances by `h` seconds with sub-step `dt`. On a discard the state, the radius and the
     /// outputs are those at the end of the last good sub-step.
-    pub fn step<R: RotorModel>(
+    pub fn step<R: Plant>(
         &mut self,
         vehicle: &Vehicle<R>,
         env: &Environment,

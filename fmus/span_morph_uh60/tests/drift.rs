@@ -20,10 +20,7 @@ fn compiled_variables_match_the_packed_xml() {
         .children()
         .find(|n| n.has_tag_name("CoSimulation"))
         .unwrap();
-    assert_eq!(
-        cs.attribute("modelIdentifier"),
-        Some(MODEL_IDENTIFIER)
-    );
+    assert_eq!(cs.attribute("modelIdentifier"), Some(MODEL_IDENTIFIER));
 
     let xml_vars: Vec<_> = doc
         .descendants()
@@ -98,7 +95,12 @@ fn outputs_declare_no_direct_feed_through() {
         .count();
     assert_eq!(unknowns.len(), n_outputs);
     for u in unknowns {
-        assert_eq!(u.attribute("dependencies"), Some(""), "{:?}", u.attribute("index"));
+        assert_eq!(
+            u.attribute("dependencies"),
+            Some(""),
+            "{:?}",
+            u.attribute("index")
+        );
     }
 }
 
@@ -106,23 +108,63 @@ fn outputs_declare_no_direct_feed_through() {
 fn the_names_every_user_looks_for_exist_with_si_types() {
     // docs/spec fmi.md, "Names every user will look for" (vehicle).
     let inputs = [
-        "stick.lateral", "stick.longitudinal", "stick.collective", "pedal", "throttle",
+        "stick.lateral",
+        "stick.longitudinal",
+        "stick.collective",
+        "pedal",
+        "throttle",
         "rotor.radius",
     ];
     let parameters = [
-        "trim.airspeed", "trim.flightPathAngle", "trim.heading", "trim.altitude", "trim.radius",
+        "trim.airspeed",
+        "trim.flightPathAngle",
+        "trim.heading",
+        "trim.altitude",
+        "trim.radius",
         "mass.grossWeight",
     ];
     let outputs = [
-        "body.u", "body.v", "body.w", "body.p", "body.q", "body.r", "euler.phi", "euler.theta",
-        "euler.psi", "position.north", "position.east", "altitude", "groundSpeed.longitudinal",
-        "groundSpeed.lateral", "groundSpeed.vertical", "rotor.omega", "rotor.thrust",
-        "rotor.torque", "rotor.power.induced", "rotor.power.profile", "rotor.power.total",
-        "rotor.beta0", "rotor.beta1s", "rotor.beta1c", "rotor.theta0", "rotor.theta1s",
-        "rotor.theta1c", "tailRotor.theta0", "trim.converged", "trim.stick.lateral",
-        "trim.stick.longitudinal", "trim.stick.collective", "trim.pedal", "trim.throttle",
+        "body.u",
+        "body.v",
+        "body.w",
+        "body.p",
+        "body.q",
+        "body.r",
+        "euler.phi",
+        "euler.theta",
+        "euler.psi",
+        "position.north",
+        "position.east",
+        "altitude",
+        "groundSpeed.longitudinal",
+        "groundSpeed.lateral",
+        "groundSpeed.vertical",
+        "rotor.omega",
+        "rotor.thrust",
+        "rotor.torque",
+        "rotor.power.induced",
+        "rotor.power.profile",
+        "rotor.power.total",
+        "rotor.beta0",
+        "rotor.beta1s",
+        "rotor.beta1c",
+        "rotor.theta0",
+        "rotor.theta1s",
+        "rotor.theta1c",
+        "tailRotor.theta0",
+        "trim.converged",
+        "trim.stick.lateral",
+        "trim.stick.longitudinal",
+        "trim.stick.collective",
+        "trim.pedal",
+        "trim.throttle",
     ];
-    let find = |n: &str| VARIABLES.iter().find(|v| v.name == n).unwrap_or_else(|| panic!("{n}"));
+    let find = |n: &str| {
+        VARIABLES
+            .iter()
+            .find(|v| v.name == n)
+            .unwrap_or_else(|| panic!("{n}"))
+    };
     for n in inputs {
         assert_eq!(find(n).causality, Causality::Input, "{n}");
     }
@@ -154,6 +196,10 @@ fn the_names_every_user_looks_for_exist_with_si_types() {
             .descendants()
             .find(|n| n.has_tag_name("ScalarVariable") && n.attribute("name") == Some(name))
             .unwrap();
-        assert_eq!(sv.first_element_child().unwrap().attribute("unit"), Some(unit), "{name}");
+        assert_eq!(
+            sv.first_element_child().unwrap().attribute("unit"),
+            Some(unit),
+            "{name}"
+        );
     }
 }
