@@ -30,7 +30,7 @@ use fmi2::{InstanceContext, Logger, Model, ModelError, StepOutcome, Variable};
 use settings::{InputValues, Parameters};
 use std::cell::RefCell;
 use stepping::{Running, StepEnd};
-use uh60::vehicle::{Environment, Vehicle};
+use uh60::vehicle::{Environment, Vehicle, VehicleConfig};
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 
@@ -81,8 +81,12 @@ impl<R: Plant> Uh60Fmu<R> {
     }
 
     fn build_vehicle(params: &Parameters) -> Result<Vehicle<R>, ModelError> {
+        Self::build_vehicle_with(&params.vehicle_config())
+    }
+
+    fn build_vehicle_with(config: &VehicleConfig) -> Result<Vehicle<R>, ModelError> {
         let rotor = R::build().map_err(|e| ModelError::Error(format!("rotor data: {e}")))?;
-        Vehicle::with_rotor(&params.vehicle_config(), rotor)
+        Vehicle::with_rotor(config, rotor)
             .map_err(|e| ModelError::Error(format!("vehicle configuration: {e}")))
     }
 
@@ -91,8 +95,11 @@ impl<R: Plant> Uh60Fmu<R> {
         let vehicle = Self::build_vehicle(p)?;
         let env = p.environment();
         let (radius_m, _, radius_clamped) = vehicle.clamp_radius(p.trim_radius_m, 0.0);
-        let point = if p.trim_enabled {
+        let point = if p.trim_enabled && p.engine_enabled {
             initial::trimmed(&vehicle, p, radius_m).map_err(ModelError::Error)?
+        } else if p.trim_enabled {
+            let with_engine = Self::build_vehicle_with(&p.trim_config())?;
+            initial::trimmed(&with_engine, p, radius_m).map_err(ModelError::Error)?
         } else {
             initial::untrimmed(p, &self.inputs)
         };
@@ -171,6 +178,7 @@ impl<R: Plant> Model for Uh60Fmu<R> {
     fn get_boolean(&self, vr: u32) -> Result<bool, ModelError> {
         match vr {
             vr::TRIM_ENABLED => Ok(self.params.trim_enabled),
+            vr::ENGINE_ENABLED => Ok(self.params.engine_enabled),
             vr::TRIM_CONVERGED => Ok(self.published()?.trim_converged),
             vr::ROTOR_RADIUS_CLAMPED => Ok(self.published()?.radius_clamped),
             vr::ROTOR_FLAP_STOP_HIT => Ok(self.published()?.flap_stop_hit),
@@ -182,6 +190,10 @@ impl<R: Plant> Model for Uh60Fmu<R> {
         match vr {
             vr::TRIM_ENABLED => {
                 self.params.trim_enabled = value;
+                Ok(())
+            }
+            vr::ENGINE_ENABLED => {
+                self.params.engine_enabled = value;
                 Ok(())
             }
             other => Err(format!("Boolean value reference {other} cannot be set").into()),

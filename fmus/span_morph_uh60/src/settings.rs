@@ -91,6 +91,8 @@ pub struct Parameters {
     pub temperature_offset_k: f64,
     pub sub_step_s: f64,
     pub trim_enabled: bool,
+    /// Integrate the engine and rotor speed (false: held, an ideal governor).
+    pub engine_enabled: bool,
     pub initial: InitialValues,
 }
 
@@ -115,6 +117,7 @@ impl Parameters {
             temperature_offset_k: start::ENVIRONMENT_TEMPERATURE_OFFSET,
             sub_step_s: start::INTEGRATION_SUB_STEP,
             trim_enabled: start::TRIM_ENABLED,
+            engine_enabled: start::ENGINE_ENABLED,
             initial: InitialValues {
                 u_m_per_s: start::INITIAL_U,
                 v_m_per_s: start::INITIAL_V,
@@ -240,6 +243,7 @@ impl Parameters {
         a: &[f64; N_REAL_PARAMETERS],
         sub_step_s: f64,
         trim_enabled: bool,
+        engine_enabled: bool,
     ) -> Self {
         Self {
             airspeed_m_per_s: a[0],
@@ -256,6 +260,7 @@ impl Parameters {
             temperature_offset_k: a[11],
             sub_step_s,
             trim_enabled,
+            engine_enabled,
             initial: InitialValues {
                 u_m_per_s: a[12],
                 v_m_per_s: a[13],
@@ -274,9 +279,19 @@ impl Parameters {
         }
     }
 
-    /// The study configuration with this gross weight and CG (inertias of the study set).
+    /// The study configuration with this gross weight and CG (inertias of the study set), with
+    /// the engine integrated or held as `engine.enabled` says.
     #[must_use]
     pub fn vehicle_config(&self) -> VehicleConfig {
+        let mut c = self.trim_config();
+        c.components.engine = self.engine_enabled;
+        c
+    }
+
+    /// The configuration the trim uses: always with the engine, so that the trim finds the
+    /// throttle and engine equilibrium whether or not the run integrates them.
+    #[must_use]
+    pub fn trim_config(&self) -> VehicleConfig {
         let mut c = VehicleConfig::study();
         c.gross_weight_kg = self.gross_weight_kg;
         c.cg_fs_in = self.cg_station_m / IN_TO_M;

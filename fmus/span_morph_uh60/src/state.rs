@@ -20,9 +20,10 @@ const N_F64: usize = N_REAL_PARAMETERS + 1 // sub-step
     + 1 // radius
     + 8 // trim: sticks, phi, theta, residual
     + N_REAL_OUTPUTS;
-/// version + f64 values + flags (trim enabled, running, clamped, trim converged, published
-/// converged / clamped / flap stop) + two i32 (trim iterations, published iterations).
-pub const LEN: usize = 1 + 8 * N_F64 + 7 + 2 * 4;
+/// version + f64 values + flags (trim enabled, engine enabled, running, clamped, trim
+/// converged, published converged / clamped / flap stop) + two i32 (trim iterations, published
+/// iterations).
+pub const LEN: usize = 1 + 8 * N_F64 + 8 + 2 * 4;
 
 #[derive(Debug, thiserror::Error)]
 pub enum StateError {
@@ -85,6 +86,7 @@ pub fn encode(image: &Image) -> Vec<u8> {
     w.all(&[t.phi_rad, t.theta_rad, t.residual]);
     w.all(&r.published.reals);
     w.flag(image.params.trim_enabled);
+    w.flag(image.params.engine_enabled);
     w.flag(image.running.is_some());
     w.flag(r.clamped);
     w.flag(t.converged);
@@ -191,6 +193,7 @@ pub fn decode(bytes: &[u8]) -> Result<Image, StateError> {
     let mut published = Published::default();
     r.fill_any(&mut published.reals);
     let trim_enabled = r.flag()?;
+    let engine_enabled = r.flag()?;
     let is_running = r.flag()?;
     let clamped = r.flag()?;
     trim.converged = r.flag()?;
@@ -212,7 +215,7 @@ pub fn decode(bytes: &[u8]) -> Result<Image, StateError> {
         )
     });
     Ok(Image {
-        params: Parameters::from_reals(&p, sub_step_s, trim_enabled),
+        params: Parameters::from_reals(&p, sub_step_s, trim_enabled, engine_enabled),
         inputs: InputValues::from_array(&inputs),
         start_time_s,
         running,

@@ -324,3 +324,33 @@ fn trim_results_are_published_and_untrimmed_is_not_converged() {
     assert!(!m.get_boolean(vr::TRIM_CONVERGED).unwrap());
     assert_eq!(m.get_integer(vr::TRIM_ITERATIONS).unwrap(), 0);
 }
+
+#[test]
+fn a_trim_that_does_not_converge_is_an_error_with_the_residual() {
+    // The test-double rotor has no cyclic control power (no hub moment), so no stick position
+    // balances the pitching and rolling moments: the trim cannot converge.
+    let (mut m, log) = instance();
+    m.enter_initialization(&log).unwrap();
+    // Readable in initialisation mode, and saying so.
+    assert!(!m.get_boolean(vr::TRIM_CONVERGED).unwrap());
+    let residual = m.get_real(vr::TRIM_RESIDUAL).unwrap();
+    assert!(residual > 1.0, "{residual}");
+    let e = m.exit_initialization(&log).unwrap_err();
+    assert!(matches!(e, ModelError::Error(_)), "{e:?}");
+    assert!(
+        e.message().contains("did not converge") && e.message().contains("residual"),
+        "{}",
+        e.message()
+    );
+}
+
+#[test]
+fn engine_disabled_holds_the_rotor_speed() {
+    let (mut m, log) = instance();
+    m.set_boolean(vr::TRIM_ENABLED, false, &log).unwrap();
+    m.set_boolean(vr::ENGINE_ENABLED, false, &log).unwrap();
+    m.set_real(vr::THROTTLE, 0.0, &log).unwrap();
+    m.exit_initialization(&log).unwrap();
+    run(&mut m, &log, 0.0, 0.01, 50);
+    assert_eq!(m.get_real(vr::ROTOR_OMEGA).unwrap(), start::INITIAL_OMEGA);
+}
