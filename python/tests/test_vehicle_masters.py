@@ -1,0 +1,79 @@
+"""The same SpanMorphUH60 run (self-trim at 40 kt, 2 s open loop at the trim sticks) in fmpy,
+libcosimpy and ecospy gives the same outputs. Each master runs in its own process
+(harness.masters): libcosim and ecos take the host down when an FMU misbehaves.
+
+Tolerance: 1e-12 relative to max(|value|, 1) (the task's "bit-for-bit or 1e-12"). The FMU's
+trajectory depends only on the step sizes it is given, not on the communication times (the
+vehicle is autonomous); the masters pass step sizes that differ from 0.01 s by an ulp or so
+(fmpy steps by differences of k*h, libcosim converts integer nanoseconds, ecos passes h), which
+moves the last, partial sub-step by that much: measured largest differences 3e-15 (relative),
+9e-10 W absolute on a 9e5 W power. A difference above round-off would mean that a master sets or
+reads something the others do not (an input, a parameter, the trim)."""
+
+from __future__ import annotations
+
+import json
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import require
+from harness.paths import DIST_DIR
+from harness.subproc import run_json
+
+KT = 1852.0 / 3600.0
+STEP_S = 0.01  # exactly 10 000 000 ns for libcosim
+STOP_S = 2.0
+PARAMS = {"trim.airspeed": 40.0 * KT}
+OUTPUTS = ["body.u", "body.v", "body.w", "body.p", "body.q", "body.r", "euler.phi", "euler.theta",
+           "euler.psi", "position.north", "position.east", "altitude", "groundSpeed.longitudinal",
+           "groundSpeed.lateral", "groundSpeed.vertical", "rotor.omega", "rotor.thrust",
+           "rotor.torque", "rotor.power.total", "rotor.beta0", "rotor.beta1s", "rotor.beta1c",
+           "rotor.lambda0", "rotor.theta0", "tailRotor.theta0", "trim.stick.collective",
+           "stick.collective", "loadFactor"]  # fmt: skip
+MASTERS = ["fmpy", "libcosim", "ecos"]
+REL_TOL = 1e-12
+
+
+def run(master: str) -> dict[str, np.ndarray]:
+    fmu = require(DIST_DIR / "SpanMorphUH60.fmu")
+    with tempfile.TemporaryDirectory() as tmp:
+        rows = run_json("harness.masters", [
+            master, "--fmu", str(fmu), "--params", json.dumps(PARAMS), "--outputs",
+            ",".join(OUTPUTS), "--step", repr(STEP_S), "--stop", repr(STOP_S)],
+            Path(tmp) / "out.json", timeout_s=300)  # fmt: skip
+    return {k: np.asarray(v, dtype=float) for k, v in rows.items()}
+
+
+@pytest.fixture(scope="module")
+def runs() -> dict[str, dict[str, np.ndarray]]:
+    return {m: run(m) for m in MASTERS}
+
+
+def after_start(r: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """The rows at t = h, 2h, ... (fmpy also records the start row)."""
+    keep = r["time"] > 0.5 * STEP_S
+    return {k: v[keep] for k, v in r.items()}
+
+
+@pytest.mark.parametrize("master", ["libcosim", "ecos"])
+def test_masters_agree(runs, master: str) -> None:
+    ref, other = after_start(runs["fmpy"]), after_start(runs[master])
+    n = round(STOP_S / STEP_S)
+    assert len(ref["time"]) == len(other["time"]) == n
+    assert np.allclose(ref["time"], other["time"], rtol=0, atol=1e-9)
+    for name in OUTPUTS:
+        a, b = ref[name], other[name]
+        scale = np.maximum(np.abs(a), 1.0)
+        worst = float(np.max(np.abs(a - b) / scale))
+        assert worst <= REL_TOL, f"{name}: fmpy and {master} differ by {worst:.3e} (relative)"
+
+
+def test_the_run_is_the_trimmed_flight(runs) -> None:
+    r = after_start(runs["fmpy"])
+    # The inputs hold the trim sticks (the FMU set them at the trim; no master overrode them).
+    assert np.all(r["stick.collective"] == r["trim.stick.collective"])
+    # Near-steady at 40 kt: airspeed-level sanity, not a tolerance on the physics.
+    assert np.allclose(r["groundSpeed.longitudinal"], 40.0 * KT, atol=0.01)
