@@ -1,0 +1,174 @@
+"""SpanMorphUH60 through the raw FMI 2.0 functions (ctypes, harness.fmi2): refused inputs leave
+the state untouched, fixed trim parameters cannot change after initialisation, a failing step is
+fmi2Discard with a truthful last successful time, FMU state replays bit-identically, and
+instances on threads agree with sequential runs."""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import threading
+
+import pytest
+
+from conftest import require
+from harness.fmi2 import (DISCARD, ERROR, LAST_SUCCESSFUL_TIME, OK, STATUS_NAMES, TERMINATED,
+                          Fmi2Library, Instance, unpack_fmu)  # fmt: skip
+from harness.paths import DIST_DIR
+
+KT = 1852.0 / 3600.0
+H = 0.01
+WATCH = ["body.u", "body.w", "body.q", "euler.theta", "altitude", "rotor.omega", "rotor.thrust",
+         "rotor.beta1c", "rotor.lambda0", "stick.collective", "rotor.radius"]  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def fmu(tmp_path_factory):
+    return unpack_fmu(require(DIST_DIR / "SpanMorphUH60.fmu"), tmp_path_factory.mktemp("uh60"))
+
+
+@pytest.fixture(scope="module")
+def lib(fmu):
+    return Fmi2Library(fmu.so_path)
+
+
+def new(fmu, lib, reals: dict | None = None, booleans: dict | None = None, name="v") -> Instance:
+    inst = Instance(lib, fmu.guid, fmu.resource_uri, name=name)
+    assert inst, inst.logger.messages()
+    for n, v in (reals or {}).items():
+        assert inst.set_real([fmu.var(n).vr], [v]) == OK, n
+    for n, v in (booleans or {}).items():
+        assert inst.set("Boolean", [fmu.var(n).vr], [int(v)]) == OK, n
+    inst.initialize(0.0)
+    return inst
+
+
+def watch(fmu, inst) -> list[float]:
+    status, values = inst.get_real([fmu.var(n).vr for n in WATCH])
+    assert status == OK, STATUS_NAMES[status]
+    return values
+
+
+def fly(fmu, inst, t0: float, n: int) -> list[list[float]]:
+    rows = []
+    for k in range(n):
+        status = inst.do_step(t0 + k * H, H)
+        assert status == OK, f"{STATUS_NAMES[status]}: {inst.logger.messages()}"
+        rows.append(watch(fmu, inst))
+    return rows
+
+
+@pytest.mark.parametrize("value", [math.nan, math.inf, -math.inf])
+@pytest.mark.parametrize("name", ["stick.collective", "rotor.radius"])
+def test_non_finite_input_refused_state_untouched(fmu, lib, name: str, value: float) -> None:
+    inst = new(fmu, lib, booleans={"trim.enabled": False})  # untrimmed: cheaper, same layer
+    fly(fmu, inst, 0.0, 5)
+    before = watch(fmu, inst)
+    inst.logger.clear()
+    assert inst.set_real([fmu.var(name).vr], [value]) == ERROR
+    assert watch(fmu, inst) == before  # Get is allowed after an error
+    assert any(name in m and "finite" in m for m in inst.logger.messages(ERROR)), inst.logger.messages()
+    inst.free()
+
+
+def test_fixed_trim_parameter_refused_after_initialisation(fmu, lib) -> None:
+    inst = new(fmu, lib, booleans={"trim.enabled": False})
+    vr = fmu.var("trim.airspeed").vr
+    assert inst.set_real([vr], [30.0]) == ERROR
+    status, (value,) = inst.get_real([vr])
+    assert status == OK and value == pytest.approx(40.0 * KT)
+    assert any("trim.airspeed" in m for m in inst.logger.messages(ERROR)), inst.logger.messages()
+    inst.free()
+
+
+def test_trim_result_is_logged_as_an_event(fmu, lib) -> None:
+    inst = new(fmu, lib)
+    assert any(m.startswith("trim at") and "residual" in m for m in inst.logger.messages())
+    inst.free()
+
+
+def test_rotor_collapse_is_a_discard_with_truthful_time(fmu, lib) -> None:
+    # Untrimmed, rotor just above the collapse limit (50 % of nominal), throttle closed.
+    inst = new(fmu, lib, {"initial.omega": 13.6, "throttle": 0.0, "stick.collective": 100.0},
+               {"trim.enabled": False})  # fmt: skip
+    status = inst.do_step(0.0, 2.0)
+    assert status == DISCARD, STATUS_NAMES[status]
+    t_last = ctypes.c_double()
+    assert inst.lib.lib.fmi2GetRealStatus(inst.handle, LAST_SUCCESSFUL_TIME, ctypes.byref(t_last)) == OK
+    assert 0.0 < t_last.value < 2.0
+    term = ctypes.c_int()
+    assert inst.lib.lib.fmi2GetBooleanStatus(inst.handle, TERMINATED, ctypes.byref(term)) == OK
+    assert term.value == 1
+    (omega,) = inst.get_real([fmu.var("rotor.omega").vr])[1]
+    assert omega >= 0.5 * 27.0  # the state at the last good time, not beyond it
+    assert any("collapsed" in m for m in inst.logger.messages()), inst.logger.messages()
+    inst.free()
+
+
+def test_fmu_state_replays_bit_identically(fmu, lib) -> None:
+    inst = new(fmu, lib)
+    fly(fmu, inst, 0.0, 30)
+    status, state = inst.get_state()
+    assert status == OK
+    radius = fmu.var("rotor.radius").vr
+    inst.set_real([radius], [7.5])  # a morph after the snapshot: the state must carry the radius
+    first = fly(fmu, inst, 0.3, 40)
+    assert inst.set_state(state) == OK
+    inst.set_real([radius], [7.5])
+    assert fly(fmu, inst, 0.3, 40) == first
+    # Serialised and restored in a fresh instance.
+    status, data = inst.serialize(state)
+    assert status == OK
+    other = Instance(lib, fmu.guid, fmu.resource_uri, name="restored")
+    status, restored = other.deserialize(data)
+    assert status == OK
+    assert other.set_state(restored) == OK
+    other.set_real([radius], [7.5])
+    assert fly(fmu, other, 0.3, 40) == first
+    inst.free_state(state)
+    other.free_state(restored)
+    inst.free()
+    other.free()
+
+
+# Two trimmed instances (their trims run concurrently) and one untrimmed (a cheap third).
+CASES = [({"trim.airspeed": 0.0}, {}), ({"trim.airspeed": 40.0 * KT}, {}),
+         ({"initial.u": 30.0}, {"trim.enabled": False})]  # fmt: skip
+
+
+def test_instances_on_threads_agree_with_sequential_runs(fmu, lib) -> None:
+    n = 60
+    sequential = []
+    for i, (p, b) in enumerate(CASES):
+        inst = new(fmu, lib, p, b, name=f"s{i}")
+        sequential.append(fly(fmu, inst, 0.0, n))
+        inst.free()
+    threaded: list = [None] * len(CASES)
+    errors: list = []
+    barrier = threading.Barrier(len(CASES))
+
+    def work(i: int) -> None:
+        try:
+            inst = Instance(lib, fmu.guid, fmu.resource_uri, name=f"t{i}")
+            reals, booleans = CASES[i]
+            for k, v in reals.items():
+                inst.set_real([fmu.var(k).vr], [v])
+            for k, v in booleans.items():
+                inst.set("Boolean", [fmu.var(k).vr], [int(v)])
+            barrier.wait()
+            inst.initialize(0.0)  # the trims run concurrently
+            threaded[i] = fly(fmu, inst, 0.0, n)
+            inst.free()
+        except Exception as e:  # reported below
+            errors.append(repr(e))
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(len(CASES))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors, errors
+    for i in range(len(CASES)):
+        assert threaded[i] == sequential[i], f"thread {i} differs from its sequential run"
+    # The runs differ from each other, so a mix-up between instances would show.
+    assert len({tuple(r[-1]) for r in sequential}) == len(CASES)
