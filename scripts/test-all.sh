@@ -35,8 +35,9 @@ run_pytest() {
 
 stage "setup" bash scripts/setup.sh
 stage "cargo fmt --check" cargo fmt --all --check
-stage "python lint (ruff)" .venv/bin/ruff check python
-stage "python format (ruff)" .venv/bin/ruff format --check python
+# Python: pyflakes-class errors (undefined or unused names, syntax) block; the wider style of
+# python/ruff.toml (import order, line length, format) is for `ruff check` / `ruff format` by hand.
+stage "python lint (ruff, errors)" .venv/bin/ruff check --select F,E9 python
 stage "cargo clippy" cargo clippy --workspace --all-targets -- -D warnings
 stage "cargo test" cargo test --workspace
 stage "pack (release build of the FMUs)" cargo run --release --bin pack

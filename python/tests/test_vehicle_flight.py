@@ -5,8 +5,6 @@ fmpy's FMU2Slave (a real master's FMI binding), one fresh instance per run."""
 from __future__ import annotations
 
 import math
-import os
-from pathlib import Path
 
 import numpy as np
 import pytest
