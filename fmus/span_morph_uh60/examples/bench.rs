@@ -8,9 +8,10 @@ use fmi2::{ffi, Model};
 use fmi2_test_logger::LogCollector;
 use span_morph_uh60::settings::{InputValues, Parameters};
 use span_morph_uh60::stepping::sub_step_count;
-use span_morph_uh60::{initial, vr, Plant, SpanMorphUH60, Uh60Rotor};
+use span_morph_uh60::{initial, vr, Plant, SpanMorphUH60};
 use std::ffi::CString;
 use std::time::Instant;
+use uh60::rotor::MainRotor;
 use uh60::vehicle::{AccelEstimate, Vehicle};
 
 const H: f64 = 0.01;
@@ -123,7 +124,7 @@ fn main() {
     // The library alone: the same trim, the same sub-step sequence.
     let params = Parameters::from_start_values();
     let vehicle =
-        Vehicle::with_rotor(&params.vehicle_config(), Uh60Rotor::build().unwrap()).unwrap();
+        Vehicle::with_rotor(&params.vehicle_config(), MainRotor::build().unwrap()).unwrap();
     let point = initial::trimmed(&vehicle, &params, params.trim_radius_m).unwrap();
     let env = params.environment();
     let controls = point.inputs.controls(point.inputs.radius_m, 0.0);

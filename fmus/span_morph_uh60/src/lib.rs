@@ -24,7 +24,7 @@ pub mod state;
 pub mod stepping;
 
 pub use initial::{InitialPoint, TrimInfo};
-pub use plant::{Plant, Uh60Rotor, HARD_FLAP_STOP_MARGIN_RAD};
+pub use plant::{Plant, HARD_FLAP_STOP_MARGIN_RAD};
 
 use fmi2::{InstanceContext, Logger, Model, ModelError, StepOutcome, Variable};
 use settings::{InputValues, Parameters};
@@ -355,6 +355,6 @@ impl<R: Plant> Model for Uh60Fmu<R> {
 }
 
 /// The shipped FMU: the vehicle with the library's blade-element main rotor.
-pub type SpanMorphUH60 = Uh60Fmu<Uh60Rotor>;
+pub type SpanMorphUH60 = Uh60Fmu<uh60::rotor::MainRotor>;
 
 fmi2::export_fmu!(SpanMorphUH60);

@@ -33,7 +33,8 @@ impl RotorModel for MomentumRotor {
             radius_min_m: 22.8 * FT_TO_M,
             radius_max_m: 31.5 * FT_TO_M,
             number_of_blades: 4,
-            flap_stop_rad: 20.0 * DEG_TO_RAD,
+            flap_stop_up_rad: 20.0 * DEG_TO_RAD,
+            flap_stop_down_rad: -20.0 * DEG_TO_RAD,
         }
     }
     fn evaluate(&self, x: &RotorState, u: &RotorInputs) -> RotorOutput {
