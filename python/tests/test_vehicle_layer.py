@@ -172,3 +172,22 @@ def test_instances_on_threads_agree_with_sequential_runs(fmu, lib) -> None:
         assert threaded[i] == sequential[i], f"thread {i} differs from its sequential run"
     # The runs differ from each other, so a mix-up between instances would show.
     assert len({tuple(r[-1]) for r in sequential}) == len(CASES)
+
+
+def test_radius_out_of_range_is_clamped_with_one_warning_per_episode(fmu, lib) -> None:
+    inst = new(fmu, lib, booleans={"trim.enabled": False})
+    radius = fmu.var("rotor.radius").vr
+    actual = fmu.var("rotor.radiusActual").vr
+    t = 0.0
+    for value, n in [(5.0, 5), (8.0, 3), (12.0, 4)]:  # below, inside, above the span range
+        assert inst.set_real([radius], [value]) == OK
+        for _ in range(n):
+            assert inst.do_step(t, H) == OK  # clamping is not an error
+            t += H
+        if value == 5.0:
+            assert inst.get_real([actual])[1][0] == pytest.approx(22.8 * 0.3048, abs=1e-12)
+    assert inst.get_real([actual])[1][0] == pytest.approx(31.5 * 0.3048, abs=1e-12)
+    warnings = [m for m in inst.logger.messages() if "outside the span range" in m]
+    assert len(warnings) == 2, warnings  # one per excursion, not one per step
+    assert any("back inside the span range" in m for m in inst.logger.messages())
+    inst.free()
