@@ -95,8 +95,12 @@ fn thirty_second_drift_grows_no_faster_than_the_most_unstable_mode() {
     println!(
         "growth rate over 20..30 s {growth:+.4} 1/s, most unstable eigenvalue {sigma_max:+.4} 1/s"
     );
-    // Margin 0.05 1/s: the flight is not exactly on the linear model (the deviation mixes
-    // modes and carries the rotor's periodic content); a growth faster than the most unstable
-    // mode by more than that would mean the nonlinear model and its linearisation disagree.
+    // Margin 0.05 1/s (chosen before the first run): the flight is not exactly on the linear
+    // model. Measured at 40 kt: growth 0.056 1/s against the phugoid's +0.017 1/s. The excess
+    // is the forced response to the trim's residual accelerations: integrated through the
+    // near-neutral modes (heading/position pair at |lambda| < 0.005 1/s) a constant residual
+    // grows like t or t^2, whose logarithmic growth rate is 1/t or 2/t (0.04 to 0.08 1/s at
+    // t = 25 s), not an exponential. So this check bounds gross disagreement only; it does not
+    // resolve the phugoid's growth rate from a 30 s run started exactly at trim.
     assert!(growth < sigma_max + 0.05, "{growth} vs {sigma_max}");
 }
