@@ -148,15 +148,16 @@ fn sub_step_count_takes_a_partial_last_step_but_no_sliver() {
 
 #[test]
 fn any_communication_step_gives_the_same_trajectory() {
-    // 0.0096 s as one step of three sub-steps, and as three steps of one sub-step each: the same
+    // 3 dt as one step of three sub-steps, and as three steps of one sub-step each: the same
     // arithmetic except the last sub-step's length (h - 2 dt), which differs by rounding only.
+    let dt = start::INTEGRATION_SUB_STEP;
     let (mut a, log) = untrimmed_running();
     let (mut b, log_b) = untrimmed_running();
-    run(&mut a, &log, 0.0, 0.0096, 10);
-    run(&mut b, &log_b, 0.0, 0.0032, 30);
+    run(&mut a, &log, 0.0, 3.0 * dt, 10);
+    run(&mut b, &log_b, 0.0, dt, 30);
     for (x, y) in real_outputs(&a).iter().zip(real_outputs(&b)) {
         // 1e-9 relative: 10 sub-steps of length differing in the last ulp, amplified by the
-        // dynamics over 0.1 s; a wrong partial step would differ by order dt.
+        // dynamics over 30 sub-steps; a wrong partial step would differ by order dt.
         assert!((x - y).abs() <= 1e-9 * x.abs().max(1.0), "{x} vs {y}");
     }
 }

@@ -203,3 +203,11 @@ fn the_names_every_user_looks_for_exist_with_si_types() {
         );
     }
 }
+
+#[test]
+fn default_sub_step_is_the_library_default() {
+    assert_eq!(
+        span_morph_uh60::start::INTEGRATION_SUB_STEP,
+        uh60::vehicle::DEFAULT_STEP_S
+    );
+}
