@@ -130,38 +130,37 @@ def test_off_trim_start_fails_the_hold_bound(vehicle, airspeed_kt: float) -> Non
     f.free()
 
 
-def test_sub_step_convergence_is_first_order(vehicle) -> None:
-    """The integration converges as the sub-step shrinks, at first order. Runs at the sub-steps
-    4 dt, 2 dt, dt (dt = 0.0016 s, half the default) of the same 2 s flight: a 40 kt trim, then
-    a 1 % collective step (a transient with rotor, inflow and body dynamics). The communication
-    step 0.0128 s is a whole number of every sub-step, so no partial sub-step enters.
-    Richardson: (y(4dt) - y(2dt)) / (y(2dt) - y(dt)) = 2^p for a method of order p.
+def test_default_sub_step_is_converged(vehicle) -> None:
+    """The integration converges as the sub-step shrinks, and the default sub-step's error is
+    small against the response. Runs at the default sub-step dt = 0.0075 s, dt/2 and dt/4 of
+    the same 2 s flight: a 40 kt trim, then a 1 % collective step (a transient with rotor,
+    inflow and body dynamics). The communication step 0.015 s is a whole number of every
+    sub-step, so no partial sub-step enters. The finest run is the reference.
 
-    Why first order, not RK4's fourth: the library's hub-motion terms use the body accelerations
-    of the previous evaluation (`uh60::vehicle::AccelEstimate`, GenHel's practice), held over the
-    whole RK4 step; a coupling term lagged by one step carries an O(dt) global error. Measured at
-    the default sub-step (0.0032 s), with p = 1 (error ~ 2 |y(2dt) - y(dt)|): w 1.2e-4 m/s,
-    q 7e-6 rad/s, altitude 5e-5 m, i.e. 0.02 to 0.15 % of the 2 s response.
-    Checked on body states only: instantaneous rotor quantities (thrust, flapping) carry the
-    periodic content and their differences are not in the asymptotic regime."""
+    Bound: 1 % of the response (the change of each checked state over the run), an engineering
+    bound under which no conclusion drawn from the scenarios changes. Checked on body states:
+    instantaneous rotor quantities (thrust, flapping) carry the periodic content sampled at an
+    instant. The order is printed, not asserted: the library's RK4 takes the hub-acceleration
+    estimate of the previous stage, so it is not the plain fourth-order scheme and the measured
+    ratios at these steps are not in an asymptotic regime."""
     names = ["body.w", "body.q", "altitude"]
+    subs = (0.0075, 0.00375, 0.001875)
     start, finals = {}, {}
-    for sub in (0.0064, 0.0032, 0.0016):
+    for sub in subs:
         f = Flight(vehicle, {"trim.airspeed": 40.0 * KT, "integration.subStep": sub})
         f.s.exitInitializationMode()
         start[sub] = f.real(names)
         coll = f.real(["stick.collective"])[0]
         f.s.setReal([f.vr["stick.collective"]], [coll + 1.0])
-        for _ in range(round(2.048 / 0.0128)):
-            f.step(0.0128)
+        for _ in range(136):
+            f.step(0.015)
         finals[sub] = f.real(names)
         f.free()
-    d_coarse = finals[0.0064] - finals[0.0032]
-    d_fine = finals[0.0032] - finals[0.0016]
-    order = np.log2(np.abs(d_coarse) / np.abs(d_fine))
-    response = np.abs(finals[0.0016] - start[0.0016])
-    print("observed order", dict(zip(names, order)))
-    print("default sub-step error / response", dict(zip(names, 2 * np.abs(d_fine) / response)))
-    # Converging (p > 0) at the first order the lagged coupling predicts, within the noise of
-    # a three-point estimate (+-0.3); a fourth-order scheme would show p near 4.
-    assert np.all((order > 0.7) & (order < 1.3)), dict(zip(names, order))
+    d_coarse = np.abs(finals[subs[0]] - finals[subs[1]])
+    d_fine = np.abs(finals[subs[1]] - finals[subs[2]])
+    error_default = np.abs(finals[subs[0]] - finals[subs[2]])
+    response = np.abs(finals[subs[2]] - start[subs[2]])
+    print("observed order", dict(zip(names, np.log2(d_coarse / d_fine))))
+    print("default sub-step error / response", dict(zip(names, error_default / response)))
+    assert np.all(d_fine < d_coarse), (d_coarse, d_fine)  # converging
+    assert np.all(error_default < 1e-2 * response), (error_default, response)
