@@ -74,9 +74,10 @@ class Flight:
         self.s.freeInstance()
 
 
-@pytest.mark.parametrize("airspeed_kt", [0.0, 40.0, 80.0])
-def test_trimmed_hold(vehicle, airspeed_kt: float) -> None:
-    f = Flight(vehicle, {"trim.airspeed": airspeed_kt * KT})
+@pytest.mark.parametrize("airspeed_kt,radius_ft", [(0.0, 26.8), (40.0, 26.8), (80.0, 26.8),
+                                                   (40.0, 22.8), (40.0, 31.5)])  # fmt: skip
+def test_trimmed_hold(vehicle, airspeed_kt: float, radius_ft: float) -> None:
+    f = Flight(vehicle, {"trim.airspeed": airspeed_kt * KT, "trim.radius": radius_ft * FT})
     # The trim is readable in initialisation mode (a controller takes its trim from it) ...
     assert f.boolean("trim.converged"), "trim did not converge"
     in_init = f.real(TRIM_OUT)
@@ -87,6 +88,8 @@ def test_trimmed_hold(vehicle, airspeed_kt: float) -> None:
     assert np.array_equal(f.real(INPUTS), in_init[:5])
     assert f.real(["euler.phi", "euler.theta"]).tolist() == in_init[5:7].tolist()
     assert f.real(["air.speed"])[0] == pytest.approx(airspeed_kt * KT, abs=1e-9)
+    # The run starts at the trim radius (the input was set to it).
+    assert f.real(["rotor.radius", "rotor.radiusActual"]).tolist() == [radius_ft * FT] * 2
 
     # Revolution-averaged accelerations over the first rotor revolution, from the velocity
     # change over exactly one revolution (24 communication steps of 1/24 rev).
@@ -109,7 +112,7 @@ def test_trimmed_hold(vehicle, airspeed_kt: float) -> None:
     # Accelerations within the bound above move the aircraft by at most a t^2 / 2 = 0.045 m
     # in 3 s (before unstable modes grow, which takes longer at these speeds).
     assert abs(drift[0]) < 0.5 * 10 * TRIM_TOLERANCE * 3.0**2
-    print(f"{airspeed_kt} kt after {f.t:.2f} s: altitude {drift[0]:+.4f} m, u {drift[1]:+.4f} m/s, "
+    print(f"{airspeed_kt} kt, {radius_ft} ft after {f.t:.2f} s: altitude {drift[0]:+.4f} m, u {drift[1]:+.4f} m/s, "
           f"theta {math.degrees(drift[2]):+.4f} deg; first-revolution accelerations {mean_acc}")  # fmt: skip
     f.free()
 
