@@ -177,9 +177,8 @@ impl Model for DynamicInversionFcs {
     }
 
     fn get_real(&self, r: u32) -> Result<f64, ModelError> {
-        let mut s = self.settings.clone();
-        if let Some(x) = variables::parameter_mut(&mut s, r) {
-            return Ok(*x);
+        if let Some(x) = variables::parameter(&self.settings, r) {
+            return Ok(x);
         }
         let mut i = self.inputs;
         if let Some(x) = variables::input_mut(&mut i, r) {

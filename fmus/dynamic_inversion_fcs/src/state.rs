@@ -8,7 +8,7 @@
 
 use fcs::{ControllerState, Output, Signals, N_STATES};
 
-use crate::variables::{input_mut, parameter_mut, real_writables, start_values};
+use crate::variables::{input_mut, parameter, parameter_mut, real_writables, start_values};
 use crate::{build_controller, DynamicInversionFcs, Running, Settings};
 
 const VERSION: u8 = 1;
@@ -66,11 +66,9 @@ const N_SIGNALS: usize = 4 + 4 + 4 + 5 + 2 + 2 + 1 + 5;
 pub(crate) fn encode(m: &DynamicInversionFcs) -> Vec<u8> {
     let mut w = Writer(Vec::with_capacity(1024));
     w.0.push(VERSION);
-    let mut s = m.settings.clone();
     let mut i = m.inputs;
     for r in real_writables() {
-        let x = parameter_mut(&mut s, r)
-            .map(|x| *x)
+        let x = parameter(&m.settings, r)
             .or_else(|| input_mut(&mut i, r).map(|x| *x))
             .unwrap_or(f64::NAN);
         w.f64(x);

@@ -4,11 +4,13 @@
 use crate::{start, vr, Settings};
 use fcs::Inputs;
 
-/// The Real parameter with value reference `r`.
-pub(crate) fn parameter_mut(s: &mut Settings, r: u32) -> Option<&mut f64> {
-    let g = &mut s.gains;
+/// The Real parameter with value reference `r` (all of them live in the gains and options).
+pub(crate) fn tuning_mut<'a>(
+    g: &'a mut fcs::Gains,
+    o: &'a mut fcs::Options,
+    r: u32,
+) -> Option<&'a mut f64> {
     let f = &mut g.filters;
-    let o = &mut s.options;
     Some(match r {
         vr::ROLL_KP => &mut g.roll.kp,
         vr::ROLL_KD => &mut g.roll.kd,
@@ -41,6 +43,17 @@ pub(crate) fn parameter_mut(s: &mut Settings, r: u32) -> Option<&mut f64> {
         vr::LIMITS_STICK_MAX => &mut o.stick_max_pct,
         _ => return None,
     })
+}
+
+/// The Real parameter with value reference `r`.
+pub(crate) fn parameter_mut(s: &mut Settings, r: u32) -> Option<&mut f64> {
+    tuning_mut(&mut s.gains, &mut s.options, r)
+}
+
+/// The value of the Real parameter `r` (no copy of the settings' text).
+pub(crate) fn parameter(s: &Settings, r: u32) -> Option<f64> {
+    let (mut g, mut o) = (s.gains, s.options);
+    tuning_mut(&mut g, &mut o, r).map(|x| *x)
 }
 
 /// The Real input with value reference `r`.
