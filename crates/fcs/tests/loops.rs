@@ -66,6 +66,48 @@ fn pi_keeps_a_steady_altitude_error_and_pii_removes_it() {
     assert!(pii.abs() < 1e-6, "PII: {pii}");
 }
 
+/// Final (altitude increment, V_Z increment) under a disturbance ramping without end,
+/// `d_w = a t` (body w, down), from t = 0.
+fn under_pure_ramp(heave: HeaveCompensator, a: f64) -> (f64, f64) {
+    let p = cruise_plant();
+    let c = controller(
+        &p,
+        Options {
+            heave,
+            outer_loop: false,
+            ..Options::default()
+        },
+    );
+    let env = |t: f64| (Commands::default(), p.radius0_m, a * t);
+    let mut l = zero_loop();
+    let (h, mut t) = (0.01, 0.0);
+    for _ in 0..40_000 {
+        l = rk4_step(&p, &c, &l, t, h, &env);
+        t += h;
+    }
+    let vz = measure(&p, &l.dx, l.dh_m, p.radius0_m).ground_speed_vertical_m_per_s;
+    (l.dh_m, vz)
+}
+
+#[test]
+fn on_a_pure_ramp_pi_drifts_and_pii_keeps_a_bounded_error() {
+    // Final value theorem with D(s) = a / s^2: PI gives V_Z -> -a / K_I (the altitude error
+    // grows without bound), PII gives dh -> -a / K_II and V_Z -> 0.
+    let a = 0.002;
+    let g = Gains::default();
+    let (_, vz_pi) = under_pure_ramp(HeaveCompensator::Pi, a);
+    let (dh_pii, vz_pii) = under_pure_ramp(HeaveCompensator::Pii, a);
+    println!(
+        "pure ramp: PI V_Z {vz_pi} (theory {}), PII dh {dh_pii} (theory {})",
+        -a / g.heave_pi.ki,
+        -a / g.heave_pii.kii
+    );
+    // 1e-6: 400 s against a slowest closed-loop time constant of 10 s (PII) or 2 s (PI).
+    assert!((vz_pi - (-a / g.heave_pi.ki)).abs() < 1e-6, "{vz_pi}");
+    assert!((dh_pii - (-a / g.heave_pii.kii)).abs() < 1e-6, "{dh_pii}");
+    assert!(vz_pii.abs() < 1e-6, "{vz_pii}");
+}
+
 #[test]
 fn governor_rejects_a_torque_step_with_the_pi_dynamics() {
     // One-state rotor plant: Omega' = b (throttle - trim) - d for t > 0 (a load torque step per
