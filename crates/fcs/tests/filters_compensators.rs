@@ -193,3 +193,105 @@ fn heave_conversion_stays_finite_at_extreme_attitude() {
     let nu = ev.output.signals.pseudo_command;
     assert!((nu[3] - (-nu[2] / fcs::controller::MIN_HEAVE_PROJECTION)).abs() < 1e-12);
 }
+
+/// The compensators' frequency response: a sinusoidal error `e = sin(w t)` with the integrators
+/// started on their periodic solution (`int e = -cos(w t)/w`, `int int e = -sin(w t)/w^2`), the
+/// integrator states advanced with RK4 from the law's own rates. The pseudo-command must be
+/// `Im(K(jw) e^(jwt))` with `K(s) = K_P + K_D s + K_I/s + K_II/s^2` (closed form).
+#[test]
+fn compensators_reproduce_their_frequency_responses() {
+    use nalgebra::Complex;
+    let p = cruise_plant();
+    let model = InversionModel::from_linear_model(&p.linear_model()).unwrap();
+    let g = Gains::default();
+    let zero = Loop {
+        dx: Default::default(),
+        dh_m: 0.0,
+        ctrl: Default::default(),
+    };
+    let base = inputs(&p, &zero, Commands::default(), p.radius0_m);
+    for heave in [HeaveCompensator::Pi, HeaveCompensator::Pii] {
+        let c = Controller::new(
+            model.clone(),
+            g,
+            // Anti-windup off: the large low-frequency pseudo-commands saturate the sticks,
+            // and this test is about the compensators alone.
+            Options {
+                heave,
+                outer_loop: false,
+                anti_windup: false,
+                ..Options::default()
+            },
+        )
+        .unwrap();
+        for w in [0.05, 0.3, 1.0, 4.0] {
+            let j = Complex::new(0.0, w);
+            // (K_P, K_D, K_I, K_II, pseudo-command index) per axis.
+            let (hkp, hki, hkii) = match heave {
+                HeaveCompensator::Pi => (g.heave_pi.kp, g.heave_pi.ki, 0.0),
+                HeaveCompensator::Pii => (g.heave_pii.kp, g.heave_pii.ki, g.heave_pii.kii),
+            };
+            let axes = [
+                (g.roll.kp, g.roll.kd, g.roll.ki, 0.0, 0),
+                (hkp, 0.0, hki, hkii, 2),
+                (g.yaw.kp, 0.0, g.yaw.ki, 0.0, 4),
+            ];
+            // Errors: roll e = -dphi (so dphi = -sin, p = -w cos: the model's phi' = p here),
+            // heave e = -dV_Z, yaw e = -dr.
+            let make = |t: f64| {
+                let mut i = base;
+                let (s, co) = (w * t).sin_cos();
+                i.measurements.phi_rad = -s;
+                i.measurements.p_rad_per_s = -w * co;
+                i.measurements.ground_speed_vertical_m_per_s -= s;
+                i.measurements.r_rad_per_s = -s;
+                i
+            };
+            let mut st = fcs::ControllerState {
+                roll_int: -1.0 / w,
+                heave_int1: -1.0 / w,
+                yaw_int: -1.0 / w,
+                ..Default::default()
+            };
+            let rates = |t: f64, s: &fcs::ControllerState| {
+                let r = c.evaluate(s, &make(t)).rates;
+                [r.roll_int, r.heave_int1, r.heave_int2, r.yaw_int]
+            };
+            let add = |s: &fcs::ControllerState, k: &[f64; 4], h: f64| {
+                let mut o = *s;
+                o.roll_int += h * k[0];
+                o.heave_int1 += h * k[1];
+                o.heave_int2 += h * k[2];
+                o.yaw_int += h * k[3];
+                o
+            };
+            let h = 2e-3_f64.min(0.02 / w);
+            let mut t = 0.0;
+            for _ in 0..4000 {
+                let k1 = rates(t, &st);
+                let k2 = rates(t + h / 2.0, &add(&st, &k1, h / 2.0));
+                let k3 = rates(t + h / 2.0, &add(&st, &k2, h / 2.0));
+                let k4 = rates(t + h, &add(&st, &k3, h));
+                let mut k = [0.0; 4];
+                for i in 0..4 {
+                    k[i] = (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0;
+                }
+                st = add(&st, &k, h);
+                t += h;
+                let nu = c.evaluate(&st, &make(t)).output.signals.pseudo_command;
+                for (kp, kd, ki, kii, n) in axes {
+                    let kjw = kp + kd * j + ki / j + kii / (j * j);
+                    let want = (kjw * (j * t).exp()).im;
+                    // 1e-10 relative to |K(jw)|: RK4 on the integrators (w h <= 0.02, so the
+                    // truncation is ~1e-9 of the integral per period, times K_I/|K| < 1) and
+                    // round-off over 4000 steps.
+                    assert!(
+                        (nu[n] - want).abs() < 1e-10 * kjw.norm().max(1.0),
+                        "{heave:?} w {w} axis {n} t {t}: {} vs {want}",
+                        nu[n]
+                    );
+                }
+            }
+        }
+    }
+}
