@@ -88,24 +88,47 @@ fn integrators_are_exact_for_a_held_error() {
     assert_eq!(integrate_once(2.0, 3.0, 0.5), 3.5);
 }
 
-/// Roots of the error dynamics with the paper's gains, in closed form: the gains place the
-/// poles at (s + 0.75)(s + 2.5)^2 (attitude PID), (s + 0.5)^2 (heave PI), (s + 0.1)(s + 0.5)^2
-/// (heave PII), (s + 0.4)^2 (outer loop); the yaw PI gives s^2 + s + 6.25.
+/// Monic polynomial with the given real roots, highest power first.
+fn from_roots(roots: &[f64]) -> Vec<f64> {
+    let mut c = vec![1.0];
+    for r in roots {
+        // (s - r) * c(s)
+        let mut next = vec![0.0; c.len() + 1];
+        for (i, ci) in c.iter().enumerate() {
+            next[i] += ci;
+            next[i + 1] -= r * ci;
+        }
+        c = next;
+    }
+    c
+}
+
+/// The paper's gains place the error-dynamics poles at (s + 0.75)(s + 2.5)^2 (attitude PID:
+/// s^3 + K_D s^2 + K_P s + K_I), (s + 0.5)^2 (heave PI: s^2 + K_P s + K_I), (s + 0.1)(s + 0.5)^2
+/// (heave PII: s^3 + K_P s^2 + K_I s + K_II), (s + 0.4)^2 (outer loop); the yaw PI gives
+/// s^2 + s + 6.25 (omega_n 2.5 rad/s, zeta 0.2).
 #[test]
 fn paper_gains_give_the_designed_characteristic_polynomials() {
     let g = Gains::default();
-    // (s + 0.75)(s + 2.5)^2 = s^3 + 5.75 s^2 + 10 s + 4.6875.
-    assert_eq!([g.roll.kd, g.roll.kp, g.roll.ki], [5.75, 10.0, 4.6875]);
+    let close = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-12);
+    assert!(close(
+        &[1.0, g.roll.kd, g.roll.kp, g.roll.ki],
+        &from_roots(&[-0.75, -2.5, -2.5])
+    ));
     assert_eq!(g.roll, g.pitch);
-    // (s + 0.5)^2 = s^2 + s + 0.25.
-    assert_eq!([g.heave_pi.kp, g.heave_pi.ki], [1.0, 0.25]);
-    // (s + 0.1)(s + 0.5)^2 = s^3 + 1.1 s^2 + 0.35 s + 0.025.
+    assert!(close(
+        &[1.0, g.heave_pi.kp, g.heave_pi.ki],
+        &from_roots(&[-0.5, -0.5])
+    ));
     let pii = g.heave_pii;
-    for (a, b) in [(pii.kp, 1.1), (pii.ki, 0.35), (pii.kii, 0.025)] {
-        assert!((a - b).abs() < 1e-15);
-    }
-    // (s + 0.4)^2 = s^2 + 0.8 s + 0.16.
-    assert_eq!([g.ground_speed.kp, g.ground_speed.ki], [0.8, 0.16]);
+    assert!(close(
+        &[1.0, pii.kp, pii.ki, pii.kii],
+        &from_roots(&[-0.1, -0.5, -0.5])
+    ));
+    let gs = g.ground_speed;
+    assert!(close(&[1.0, gs.kp, gs.ki], &from_roots(&[-0.4, -0.4])));
+    // Yaw: omega_n^2 = K_I, 2 zeta omega_n = K_P.
+    assert!((g.yaw.ki.sqrt() - 2.5).abs() < 1e-12 && (g.yaw.kp / (2.0 * 2.5) - 0.2).abs() < 1e-12);
 }
 
 #[test]
