@@ -47,6 +47,8 @@ pub enum PackError {
     System { origin: String, message: String },
     #[error("writing XML: {0}")]
     Xml(String),
+    #[error("generating resource {what}: {message}")]
+    Resource { what: String, message: String },
     #[error("--only {0}: no FMU or system of that name")]
     UnknownSelection(String),
 }
