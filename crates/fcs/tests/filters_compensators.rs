@@ -88,24 +88,47 @@ fn integrators_are_exact_for_a_held_error() {
     assert_eq!(integrate_once(2.0, 3.0, 0.5), 3.5);
 }
 
-/// Roots of the error dynamics with the paper's gains, in closed form: the gains place the
-/// poles at (s + 0.75)(s + 2.5)^2 (attitude PID), (s + 0.5)^2 (heave PI), (s + 0.1)(s + 0.5)^2
-/// (heave PII), (s + 0.4)^2 (outer loop); the yaw PI gives s^2 + s + 6.25.
+/// Monic polynomial with the given real roots, highest power first.
+fn from_roots(roots: &[f64]) -> Vec<f64> {
+    let mut c = vec![1.0];
+    for r in roots {
+        // (s - r) * c(s)
+        let mut next = vec![0.0; c.len() + 1];
+        for (i, ci) in c.iter().enumerate() {
+            next[i] += ci;
+            next[i + 1] -= r * ci;
+        }
+        c = next;
+    }
+    c
+}
+
+/// The paper's gains place the error-dynamics poles at (s + 0.75)(s + 2.5)^2 (attitude PID:
+/// s^3 + K_D s^2 + K_P s + K_I), (s + 0.5)^2 (heave PI: s^2 + K_P s + K_I), (s + 0.1)(s + 0.5)^2
+/// (heave PII: s^3 + K_P s^2 + K_I s + K_II), (s + 0.4)^2 (outer loop); the yaw PI gives
+/// s^2 + s + 6.25 (omega_n 2.5 rad/s, zeta 0.2).
 #[test]
 fn paper_gains_give_the_designed_characteristic_polynomials() {
     let g = Gains::default();
-    // (s + 0.75)(s + 2.5)^2 = s^3 + 5.75 s^2 + 10 s + 4.6875.
-    assert_eq!([g.roll.kd, g.roll.kp, g.roll.ki], [5.75, 10.0, 4.6875]);
+    let close = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-12);
+    assert!(close(
+        &[1.0, g.roll.kd, g.roll.kp, g.roll.ki],
+        &from_roots(&[-0.75, -2.5, -2.5])
+    ));
     assert_eq!(g.roll, g.pitch);
-    // (s + 0.5)^2 = s^2 + s + 0.25.
-    assert_eq!([g.heave_pi.kp, g.heave_pi.ki], [1.0, 0.25]);
-    // (s + 0.1)(s + 0.5)^2 = s^3 + 1.1 s^2 + 0.35 s + 0.025.
+    assert!(close(
+        &[1.0, g.heave_pi.kp, g.heave_pi.ki],
+        &from_roots(&[-0.5, -0.5])
+    ));
     let pii = g.heave_pii;
-    for (a, b) in [(pii.kp, 1.1), (pii.ki, 0.35), (pii.kii, 0.025)] {
-        assert!((a - b).abs() < 1e-15);
-    }
-    // (s + 0.4)^2 = s^2 + 0.8 s + 0.16.
-    assert_eq!([g.ground_speed.kp, g.ground_speed.ki], [0.8, 0.16]);
+    assert!(close(
+        &[1.0, pii.kp, pii.ki, pii.kii],
+        &from_roots(&[-0.1, -0.5, -0.5])
+    ));
+    let gs = g.ground_speed;
+    assert!(close(&[1.0, gs.kp, gs.ki], &from_roots(&[-0.4, -0.4])));
+    // Yaw: omega_n^2 = K_I, 2 zeta omega_n = K_P.
+    assert!((g.yaw.ki.sqrt() - 2.5).abs() < 1e-12 && (g.yaw.kp / (2.0 * 2.5) - 0.2).abs() < 1e-12);
 }
 
 #[test]
@@ -192,4 +215,106 @@ fn heave_conversion_stays_finite_at_extreme_attitude() {
     // nu_w = -nu_VZ / 0.1 (the held projection), with nu_VZ = K_P e = 1.1 * 1.
     let nu = ev.output.signals.pseudo_command;
     assert!((nu[3] - (-nu[2] / fcs::controller::MIN_HEAVE_PROJECTION)).abs() < 1e-12);
+}
+
+/// The compensators' frequency response: a sinusoidal error `e = sin(w t)` with the integrators
+/// started on their periodic solution (`int e = -cos(w t)/w`, `int int e = -sin(w t)/w^2`), the
+/// integrator states advanced with RK4 from the law's own rates. The pseudo-command must be
+/// `Im(K(jw) e^(jwt))` with `K(s) = K_P + K_D s + K_I/s + K_II/s^2` (closed form).
+#[test]
+fn compensators_reproduce_their_frequency_responses() {
+    use nalgebra::Complex;
+    let p = cruise_plant();
+    let model = InversionModel::from_linear_model(&p.linear_model()).unwrap();
+    let g = Gains::default();
+    let zero = Loop {
+        dx: Default::default(),
+        dh_m: 0.0,
+        ctrl: Default::default(),
+    };
+    let base = inputs(&p, &zero, Commands::default(), p.radius0_m);
+    for heave in [HeaveCompensator::Pi, HeaveCompensator::Pii] {
+        let c = Controller::new(
+            model.clone(),
+            g,
+            // Anti-windup off: the large low-frequency pseudo-commands saturate the sticks,
+            // and this test is about the compensators alone.
+            Options {
+                heave,
+                outer_loop: false,
+                anti_windup: false,
+                ..Options::default()
+            },
+        )
+        .unwrap();
+        for w in [0.05, 0.3, 1.0, 4.0] {
+            let j = Complex::new(0.0, w);
+            // (K_P, K_D, K_I, K_II, pseudo-command index) per axis.
+            let (hkp, hki, hkii) = match heave {
+                HeaveCompensator::Pi => (g.heave_pi.kp, g.heave_pi.ki, 0.0),
+                HeaveCompensator::Pii => (g.heave_pii.kp, g.heave_pii.ki, g.heave_pii.kii),
+            };
+            let axes = [
+                (g.roll.kp, g.roll.kd, g.roll.ki, 0.0, 0),
+                (hkp, 0.0, hki, hkii, 2),
+                (g.yaw.kp, 0.0, g.yaw.ki, 0.0, 4),
+            ];
+            // Errors: roll e = -dphi (so dphi = -sin, p = -w cos: the model's phi' = p here),
+            // heave e = -dV_Z, yaw e = -dr.
+            let make = |t: f64| {
+                let mut i = base;
+                let (s, co) = (w * t).sin_cos();
+                i.measurements.phi_rad = -s;
+                i.measurements.p_rad_per_s = -w * co;
+                i.measurements.ground_speed_vertical_m_per_s -= s;
+                i.measurements.r_rad_per_s = -s;
+                i
+            };
+            let mut st = fcs::ControllerState {
+                roll_int: -1.0 / w,
+                heave_int1: -1.0 / w,
+                yaw_int: -1.0 / w,
+                ..Default::default()
+            };
+            let rates = |t: f64, s: &fcs::ControllerState| {
+                let r = c.evaluate(s, &make(t)).rates;
+                [r.roll_int, r.heave_int1, r.heave_int2, r.yaw_int]
+            };
+            let add = |s: &fcs::ControllerState, k: &[f64; 4], h: f64| {
+                let mut o = *s;
+                o.roll_int += h * k[0];
+                o.heave_int1 += h * k[1];
+                o.heave_int2 += h * k[2];
+                o.yaw_int += h * k[3];
+                o
+            };
+            let h = 2e-3_f64.min(0.02 / w);
+            let mut t = 0.0;
+            for _ in 0..4000 {
+                let k1 = rates(t, &st);
+                let k2 = rates(t + h / 2.0, &add(&st, &k1, h / 2.0));
+                let k3 = rates(t + h / 2.0, &add(&st, &k2, h / 2.0));
+                let k4 = rates(t + h, &add(&st, &k3, h));
+                let mut k = [0.0; 4];
+                for i in 0..4 {
+                    k[i] = (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0;
+                }
+                st = add(&st, &k, h);
+                t += h;
+                let nu = c.evaluate(&st, &make(t)).output.signals.pseudo_command;
+                for (kp, kd, ki, kii, n) in axes {
+                    let kjw = kp + kd * j + ki / j + kii / (j * j);
+                    let want = (kjw * (j * t).exp()).im;
+                    // 1e-10 relative to |K(jw)|: RK4 on the integrators (w h <= 0.02, so the
+                    // truncation is ~1e-9 of the integral per period, times K_I/|K| < 1) and
+                    // round-off over 4000 steps.
+                    assert!(
+                        (nu[n] - want).abs() < 1e-10 * kjw.norm().max(1.0),
+                        "{heave:?} w {w} axis {n} t {t}: {} vs {want}",
+                        nu[n]
+                    );
+                }
+            }
+        }
+    }
 }
