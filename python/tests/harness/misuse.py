@@ -240,19 +240,34 @@ def resource_location_forms(root: Path) -> dict[str, str | None]:
     }
 
 
+# Forms that name no usable resources folder: an FMU that needs its resources may refuse a later
+# call there, but only with fmi2Error and a logged reason naming them.
+NO_RESOURCES = {"NULL", "empty", "missing folder"}
+
+
 def case_resource_locations(c: Case) -> None:
-    """Every form instantiates, initialises and steps."""
+    """Every form instantiates; those naming the real folder also initialise and step."""
     outcome = {}
     for label, uri in resource_location_forms(c.fmu.root).items():
-        inst = Instance(c.lib, c.fmu.guid, uri, name="res", logger=c.logger)
+        log = Logger()
+        inst = Instance(c.lib, c.fmu.guid, uri, name="res", logger=log)
         if not inst:
             outcome[label] = "fmi2Instantiate returned NULL"
             continue
         ok = inst.setup(0.0) == OK and inst.enter_init() == OK and inst.exit_init() == OK
-        outcome[label] = "ok" if ok and inst.do_step(0.0, H_S) == OK else "failed after instantiate"
+        ok = ok and inst.do_step(0.0, H_S) == OK
         inst.free()
+        explained = any(r.status >= ERROR and "resource" in r.message.lower() for r in log.records)
+        if ok:
+            outcome[label] = "ok"
+        elif label in NO_RESOURCES and explained:
+            outcome[label] = "refused later, with a logged reason"
+        else:
+            outcome[label] = f"failed after instantiate: {log.messages(ERROR)[:2]}"
     c.result["outcome"] = outcome
-    c.result["status"] = OK if all(v == "ok" for v in outcome.values()) else ERROR
+    c.result["status"] = (
+        OK if all(v.startswith(("ok", "refused")) for v in outcome.values()) else ERROR
+    )
 
 
 def _quiet_run(c: Case, logging_on: bool, categories: list[str] | None) -> list[dict]:
