@@ -3,6 +3,7 @@
 //! `--paper-units` is given. Errors print one line and exit with status 1.
 
 mod condition;
+mod robustness;
 mod table;
 mod vehicle_model;
 
@@ -38,6 +39,8 @@ pub enum CliError {
     Csv(#[from] csv::Error),
     #[error(transparent)]
     Json(#[from] serde_json::Error),
+    #[error(transparent)]
+    Fcs(#[from] fcs::FcsError),
     #[error("trim did not converge: {0}")]
     NotConverged(String),
 }
@@ -109,6 +112,8 @@ enum Command {
         #[arg(long)]
         paper_units: bool,
     },
+    /// Closed-loop poles with the one nominal inversion model around the vehicle at each radius.
+    Robustness(robustness::RobustnessArgs),
 }
 
 fn create(path: &Path) -> Result<Box<dyn Write>, CliError> {
@@ -238,6 +243,10 @@ fn run(cli: Cli) -> Result<(), CliError> {
                     rows.len()
                 )));
             }
+        }
+        Command::Robustness(args) => {
+            let model = vehicle_model::build(cli.config)?;
+            robustness::run(&args, model.as_ref(), &mut stdout)?;
         }
     }
     Ok(())
