@@ -90,9 +90,11 @@ use lti::{InputGroup, LinearModel, LtiError, Mode, ModeNaming, OperatingPoint, S
 
 use crate::mbc;
 use crate::trim::model::{
-    FlightModel, FlightState, Inputs, Observed, BODY_NAMES, DOWN, EAST, NORTH, OMEGA, PSI,
+    FlightModel, FlightState, HubAcceleration, Inputs, Observed, BODY_NAMES, DOWN, EAST, NORTH,
+    OMEGA, PSI,
 };
 use crate::trim::{condition, periodic, TrimResult};
+use crate::Vec3;
 
 /// States of the full linear model (the state vector of the specification, flapping in
 /// multi-blade coordinates).
@@ -361,6 +363,11 @@ pub fn linearize<M: FlightModel + ?Sized>(
     );
     let linear_orbit: Vec<[f64; 26]> = orbit.iter().map(to_linear_state).collect();
     let sticks = trim.inputs.sticks();
+    // Inputs of the perturbation: the six real inputs, then the six components of the
+    // hub-acceleration estimate (angular acceleration, specific force), treated as inputs so the
+    // acceleration loop can be closed below.
+    let sf = acc.specific_force_body_m_per_s2;
+    let wd = acc.omega_dot_body_rad_per_s2;
     let u_ref = [
         sticks[0],
         sticks[1],
@@ -368,13 +375,22 @@ pub fn linearize<M: FlightModel + ?Sized>(
         sticks[3],
         sticks[4],
         trim.inputs.radius_m,
+        wd.x,
+        wd.y,
+        wd.z,
+        sf.x,
+        sf.y,
+        sf.z,
     ];
     let state_step = state_steps(&linear_orbit[0]);
-    let input_step = [0.1, 0.1, 0.1, 0.1, 0.1, 1e-3];
+    let input_step = [
+        0.1, 0.1, 0.1, 0.1, 0.1, 1e-3, 1e-3, 1e-3, 1e-3, 1e-2, 1e-2, 1e-2,
+    ];
+    let n_y = OUTPUT_NAMES.len();
     let p = jacobian::Perturbation {
         state_step: &state_step,
         input_step: &input_step,
-        n_outputs: OUTPUT_NAMES.len(),
+        n_outputs: n_y + 6,
         samples: orbit.len(),
     };
     let f =
@@ -388,12 +404,20 @@ pub fn linearize<M: FlightModel + ?Sized>(
                 throttle_pct: u[4],
                 radius_m: u[5],
             };
-            let (dx, obs) = model.derivatives(&x, &inputs, &atm, &acc);
+            let a = HubAcceleration {
+                omega_dot_body_rad_per_s2: Vec3::new(u[6], u[7], u[8]),
+                specific_force_body_m_per_s2: Vec3::new(u[9], u[10], u[11]),
+            };
+            let (dx, obs) = model.derivatives(&x, &inputs, &atm, &a);
             xd.copy_from_slice(&linear_derivative(&x, &dx));
-            outputs(&x, &dx, &obs, atm.altitude_m, y);
+            outputs(&x, &dx, &obs, atm.altitude_m, &mut y[..n_y]);
+            y[n_y..n_y + 3].copy_from_slice(&obs.omega_dot_body_rad_per_s2);
+            y[n_y + 3..].copy_from_slice(&obs.specific_force_body_m_per_s2);
             Ok(())
         };
-    let jac = jacobian::averaged(&p, &u_ref, |j, x| x.copy_from_slice(&linear_orbit[j]), f)?;
+    let raw = jacobian::averaged(&p, &u_ref, |j, x| x.copy_from_slice(&linear_orbit[j]), f)?;
+    let jac = close_acceleration_loop(&raw, n_y)?;
+    let u_ref = &u_ref[..6];
 
     // Operating point: revolution means of the states and outputs.
     let mut state_trim = vec![0.0; 26];
@@ -472,6 +496,42 @@ pub fn linearize<M: FlightModel + ?Sized>(
         full,
         reduced,
         modes,
+    })
+}
+
+/// Closes the hub-acceleration loop of the averaged Jacobians.
+///
+/// The model takes a body-acceleration estimate `a` (angular acceleration, specific force) as an
+/// input and its evaluation implies one, `a_out = H_x x + H_u u + H_a a`; the simulation feeds
+/// `a_out` back (lagged by a step), so its dynamics are those of the fixed point
+/// `a = (I - H_a)^-1 (H_x x + H_u u)`. With `xdot = F_x x + F_u u + F_a a` and
+/// `y = C_x x + D_u u + D_a a` this gives `A = F_x + F_a K_x`, `B = F_u + F_a K_u`,
+/// `C = C_x + D_a K_x`, `D = D_u + D_a K_u`, `K = (I - H_a)^-1 [H_x H_u]`. Without it the linear
+/// model would miss the rotor's response to the body's angular and linear acceleration.
+fn close_acceleration_loop(
+    raw: &jacobian::Jacobians,
+    n_y: usize,
+) -> Result<jacobian::Jacobians, LtiError> {
+    let (n, m) = (raw.a.nrows(), 6);
+    let f_a = raw.b.columns(m, 6);
+    let d_a = raw.d.view((0, m), (n_y, 6));
+    let h_x = raw.c.rows(n_y, 6);
+    let h_u = raw.d.view((n_y, 0), (6, m));
+    let h_a = raw.d.view((n_y, m), (6, 6));
+    let i_minus = nalgebra::DMatrix::<f64>::identity(6, 6) - h_a;
+    let mut rhs = nalgebra::DMatrix::<f64>::zeros(6, n + m);
+    rhs.columns_mut(0, n).copy_from(&h_x);
+    rhs.columns_mut(n, m).copy_from(&h_u);
+    let k = i_minus
+        .lu()
+        .solve(&rhs)
+        .ok_or(LtiError::SingularResidualBlock)?;
+    let (k_x, k_u) = (k.columns(0, n), k.columns(n, m));
+    Ok(jacobian::Jacobians {
+        a: &raw.a + f_a * k_x,
+        b: raw.b.columns(0, m) + f_a * k_u,
+        c: raw.c.rows(0, n_y) + d_a * k_x,
+        d: raw.d.view((0, 0), (n_y, m)) + d_a * k_u,
     })
 }
 

@@ -272,6 +272,11 @@ pub mod model {
         pub tail_power_w: f64,
         /// Shaft power the drive train demands (main + tail rotor + accessories), W.
         pub load_power_w: f64,
+        /// The body accelerations this evaluation implies, in the form the model takes them back
+        /// as [`HubAcceleration`]: angular acceleration (rad/s^2) and specific force at the CG
+        /// (m/s^2), body axes. Linearisation closes this loop (see `crate::linearize`).
+        pub omega_dot_body_rad_per_s2: [f64; 3],
+        pub specific_force_body_m_per_s2: [f64; 3],
         /// True if the model clamped the radius input at any sample.
         pub radius_clamped: bool,
     }
@@ -291,6 +296,10 @@ pub mod model {
             self.tail_thrust_n += w * o.tail_thrust_n;
             self.tail_power_w += w * o.tail_power_w;
             self.load_power_w += w * o.load_power_w;
+            for i in 0..3 {
+                self.omega_dot_body_rad_per_s2[i] += w * o.omega_dot_body_rad_per_s2[i];
+                self.specific_force_body_m_per_s2[i] += w * o.specific_force_body_m_per_s2[i];
+            }
             self.radius_clamped |= o.radius_clamped;
         }
     }
@@ -1149,6 +1158,8 @@ mod vehicle_model {
                 tail_thrust_n: o.tail_rotor_thrust_n,
                 tail_power_w: o.tail_rotor_power_w,
                 load_power_w: o.load_torque_nm * o.rotor_speed_rad_per_s,
+                omega_dot_body_rad_per_s2: o.omega_dot_body_rad_per_s2.into(),
+                specific_force_body_m_per_s2: o.specific_force_body_m_per_s2.into(),
                 radius_clamped: o.radius_clamped,
             };
             (from_vehicle(&dx), observed)
