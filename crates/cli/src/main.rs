@@ -258,7 +258,11 @@ fn print_modes(out: &mut impl Write, modes: &[lti::Mode]) -> io::Result<()> {
             m.natural_frequency_rad_per_s,
             m.damping_ratio,
             m.time_constant_s
-                .map_or("-".to_string(), |t| format!("{t:.3}")),
+                .map_or("-".to_string(), |t| if t.abs() < 1e4 {
+                    format!("{t:.3}")
+                } else {
+                    format!("{t:.2e}")
+                }),
             m.name
         )?;
     }
