@@ -10,7 +10,8 @@
 //!   lateral with v + r dominating p + phi: Dutch roll, otherwise lateral phugoid / roll oscillation;
 //! - rigid body, real: the single largest state: w heave, p roll subsidence, q pitch subsidence,
 //!   r yaw subsidence, u surge, v sideslip; lateral roots slower than 0.3 rad/s with phi or r
-//!   leading are the spiral; heading and position states (neutrally stable) are "neutral".
+//!   leading are the spiral; a mode of the heading and position states (kinematic integrators)
+//!   with less than 5 % rigid-body participation is "neutral".
 //!   A second family holding more than 30 % is added in parentheses, e.g. "flap regressing (body)".
 
 use serde::{Deserialize, Serialize};
@@ -179,7 +180,9 @@ fn flap_name(im: f64, s: &Shares, naming: &ModeNaming) -> String {
 fn body_name(re: f64, im: f64, s: &Shares) -> String {
     let wn = re.hypot(im);
     let rigid = s.long_slow + s.long_fast + s.lat_slow + s.lat_fast;
-    if s.neutral > rigid {
+    // Heading and position integrate the motion of every slow mode (the spiral turns the heading,
+    // heave changes the altitude): they name a mode only when the rigid-body states hardly take part.
+    if s.neutral > rigid && rigid < 0.05 {
         return "neutral (heading / position)".into();
     }
     let longitudinal = s.long_slow + s.long_fast >= s.lat_slow + s.lat_fast;
