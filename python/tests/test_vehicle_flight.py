@@ -74,9 +74,10 @@ class Flight:
         self.s.freeInstance()
 
 
-@pytest.mark.parametrize("airspeed_kt", [0.0, 40.0, 80.0])
-def test_trimmed_hold(vehicle, airspeed_kt: float) -> None:
-    f = Flight(vehicle, {"trim.airspeed": airspeed_kt * KT})
+@pytest.mark.parametrize("airspeed_kt,radius_ft", [(0.0, 26.8), (40.0, 26.8), (80.0, 26.8),
+                                                   (40.0, 22.8), (40.0, 31.5)])  # fmt: skip
+def test_trimmed_hold(vehicle, airspeed_kt: float, radius_ft: float) -> None:
+    f = Flight(vehicle, {"trim.airspeed": airspeed_kt * KT, "trim.radius": radius_ft * FT})
     # The trim is readable in initialisation mode (a controller takes its trim from it) ...
     assert f.boolean("trim.converged"), "trim did not converge"
     in_init = f.real(TRIM_OUT)
@@ -87,6 +88,8 @@ def test_trimmed_hold(vehicle, airspeed_kt: float) -> None:
     assert np.array_equal(f.real(INPUTS), in_init[:5])
     assert f.real(["euler.phi", "euler.theta"]).tolist() == in_init[5:7].tolist()
     assert f.real(["air.speed"])[0] == pytest.approx(airspeed_kt * KT, abs=1e-9)
+    # The run starts at the trim radius (the input was set to it).
+    assert f.real(["rotor.radius", "rotor.radiusActual"]).tolist() == [radius_ft * FT] * 2
 
     # Revolution-averaged accelerations over the first rotor revolution, from the velocity
     # change over exactly one revolution (24 communication steps of 1/24 rev).
@@ -109,7 +112,7 @@ def test_trimmed_hold(vehicle, airspeed_kt: float) -> None:
     # Accelerations within the bound above move the aircraft by at most a t^2 / 2 = 0.045 m
     # in 3 s (before unstable modes grow, which takes longer at these speeds).
     assert abs(drift[0]) < 0.5 * 10 * TRIM_TOLERANCE * 3.0**2
-    print(f"{airspeed_kt} kt after {f.t:.2f} s: altitude {drift[0]:+.4f} m, u {drift[1]:+.4f} m/s, "
+    print(f"{airspeed_kt} kt, {radius_ft} ft after {f.t:.2f} s: altitude {drift[0]:+.4f} m, u {drift[1]:+.4f} m/s, "
           f"theta {math.degrees(drift[2]):+.4f} deg; first-revolution accelerations {mean_acc}")  # fmt: skip
     f.free()
 
@@ -128,3 +131,39 @@ def test_off_trim_start_fails_the_hold_bound(vehicle, airspeed_kt: float) -> Non
     mean_acc = np.abs(f.real(BODY) - x0) / REV_S
     assert mean_acc.max() > 10 * TRIM_TOLERANCE, dict(zip(BODY, mean_acc))
     f.free()
+
+
+def test_default_sub_step_is_converged(vehicle) -> None:
+    """The integration converges as the sub-step shrinks, and the default sub-step's error is
+    small against the response. Runs at the default sub-step dt = 0.0075 s, dt/2 and dt/4 of
+    the same 2 s flight: a 40 kt trim, then a 1 % collective step (a transient with rotor,
+    inflow and body dynamics). The communication step 0.015 s is a whole number of every
+    sub-step, so no partial sub-step enters. The finest run is the reference.
+
+    Bound: 1 % of the response (the change of each checked state over the run), an engineering
+    bound under which no conclusion drawn from the scenarios changes. Checked on body states:
+    instantaneous rotor quantities (thrust, flapping) carry the periodic content sampled at an
+    instant. The order is printed, not asserted: the library's RK4 takes the hub-acceleration
+    estimate of the previous stage, so it is not the plain fourth-order scheme and the measured
+    ratios at these steps are not in an asymptotic regime."""
+    names = ["body.w", "body.q", "altitude"]
+    subs = (0.0075, 0.00375, 0.001875)
+    start, finals = {}, {}
+    for sub in subs:
+        f = Flight(vehicle, {"trim.airspeed": 40.0 * KT, "integration.subStep": sub})
+        f.s.exitInitializationMode()
+        start[sub] = f.real(names)
+        coll = f.real(["stick.collective"])[0]
+        f.s.setReal([f.vr["stick.collective"]], [coll + 1.0])
+        for _ in range(136):
+            f.step(0.015)
+        finals[sub] = f.real(names)
+        f.free()
+    d_coarse = np.abs(finals[subs[0]] - finals[subs[1]])
+    d_fine = np.abs(finals[subs[1]] - finals[subs[2]])
+    error_default = np.abs(finals[subs[0]] - finals[subs[2]])
+    response = np.abs(finals[subs[2]] - start[subs[2]])
+    print("observed order", dict(zip(names, np.log2(d_coarse / d_fine))))
+    print("default sub-step error / response", dict(zip(names, error_default / response)))
+    assert np.all(d_fine < d_coarse), (d_coarse, d_fine)  # converging
+    assert np.all(error_default < 1e-2 * response), (error_default, response)
