@@ -327,6 +327,45 @@ impl YawedFlowMap {
     }
 }
 
+/// atan2 to within 3e-9 rad, about twice as fast as libm's (one per blade element per
+/// evaluation): reduction to |t| <= tan(15 deg) with atan(t) = 30 deg + atan((sqrt3 t - 1)/(t + sqrt3))
+/// and the odd series to t^11 (remainder below |t|^13/13 = 2.8e-9).
+#[inline]
+#[must_use]
+pub fn atan2_fast(y: f64, x: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_6, PI};
+    const TAN_15_DEG: f64 = 0.267_949_192_431_122_7;
+    const SQRT3: f64 = 1.732_050_807_568_877_2;
+    let (ax, ay) = (x.abs(), y.abs());
+    if ax == 0.0 && ay == 0.0 {
+        return y.atan2(x);
+    }
+    let swap = ay > ax;
+    let t = if swap { ax / ay } else { ay / ax };
+    let (t, base) = if t > TAN_15_DEG {
+        ((SQRT3 * t - 1.0) / (t + SQRT3), FRAC_PI_6)
+    } else {
+        (t, 0.0)
+    };
+    let t2 = t * t;
+    let series = t
+        * (1.0
+            - t2 * (1.0 / 3.0
+                - t2 * (1.0 / 5.0 - t2 * (1.0 / 7.0 - t2 * (1.0 / 9.0 - t2 / 11.0)))));
+    let mut a = base + series;
+    if swap {
+        a = FRAC_PI_2 - a;
+    }
+    if x.is_sign_negative() {
+        a = PI - a;
+    }
+    if y.is_sign_negative() {
+        -a
+    } else {
+        a
+    }
+}
+
 /// GenHel's yawed-flow angle of attack (deg, -180..180):
 /// `alpha_y = atan2((U_T tan(theta) + U_up) |cos gamma|, U_T - U_up tan(theta) cos^2 gamma)`,
 /// where `u_up` is the upward air velocity through the section (positive raises alpha) and
@@ -342,9 +381,11 @@ pub fn yawed_flow_alpha_deg(u_t: f64, u_up: f64, theta_rad: f64, cos_gamma: f64)
 #[inline]
 #[must_use]
 pub fn yawed_flow_alpha_deg_from_tan(u_t: f64, u_up: f64, tt: f64, cos_gamma: f64) -> f64 {
-    ((u_t * tt + u_up) * cos_gamma)
-        .atan2(u_t - u_up * tt * cos_gamma * cos_gamma)
-        .to_degrees()
+    atan2_fast(
+        (u_t * tt + u_up) * cos_gamma,
+        u_t - u_up * tt * cos_gamma * cos_gamma,
+    )
+    .to_degrees()
 }
 
 /// The two sections of the main-rotor blade.
@@ -415,6 +456,30 @@ mod tests {
         assert!((mid - 0.5 * (0.0 + 0.195)).abs() < 1e-12);
         let b = Airfoil::sc1094r8().unwrap();
         assert!((b.cd_mach_table(-28.0, 0.0) - 0.5807).abs() < 1e-12);
+    }
+
+    #[test]
+    fn fast_atan2_matches_libm_everywhere() {
+        let mut worst: f64 = 0.0;
+        for i in 0..2000 {
+            for j in 0..50 {
+                let a = -3.2 + 6.4 * i as f64 / 1999.0;
+                let r = 1e-3 * 10f64.powf(j as f64 / 8.0);
+                let (y, x) = (r * a.sin(), r * a.cos());
+                worst = worst.max((atan2_fast(y, x) - y.atan2(x)).abs());
+            }
+        }
+        for &(y, x) in &[
+            (0.0, 1.0),
+            (0.0, -1.0),
+            (1.0, 0.0),
+            (-1.0, 0.0),
+            (-0.0, -1.0),
+            (0.0, 0.0),
+        ] {
+            worst = worst.max((atan2_fast(y, x) - f64::atan2(y, x)).abs());
+        }
+        assert!(worst < 3e-9, "worst {worst}");
     }
 
     #[test]
