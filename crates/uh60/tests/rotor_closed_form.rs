@@ -172,7 +172,7 @@ fn swashplate_phase_shifts_the_flap_response_later_by_its_angle() {
     let e = 0.381;
     let base = linear_rotor(mu, Some(e));
     let probe = MainRotor::uh60a().unwrap();
-    let delsp = probe.config().swashplate_phase_rad;
+    let delsp = probe.genhel_swashplate_phase_rad();
     assert!((delsp.to_degrees() + 9.7).abs() < 1e-9);
     let radius = base.geometry().baseline_radius_m;
     let r0 = base.morphing_blade().root_cutout_m();

@@ -23,16 +23,24 @@ fn trimmed_hover(rotor: &MainRotor, theta1s_deg: f64, theta1c_deg: f64) -> Revol
 }
 
 fn without_swashplate_phase() -> MainRotor {
+    // The default: inputs are blade pitch harmonics (the mixer applies DELSP).
+    let r = MainRotor::uh60a().unwrap();
+    assert_eq!(r.config().swashplate_phase_rad, 0.0);
+    r
+}
+
+fn with_genhel_swashplate_phase() -> MainRotor {
+    // Inputs taken as J-GenHel's swashplate cyclic, DELSP applied in the rotor.
     let r = MainRotor::uh60a().unwrap();
     let mut c = *r.config();
-    c.swashplate_phase_rad = 0.0;
+    c.swashplate_phase_rad = r.genhel_swashplate_phase_rad();
     r.with_config(c)
 }
 
 #[test]
 fn forward_cyclic_tilts_the_disk_forward_and_pitches_nose_down() {
     let mut off_axis = Vec::new();
-    for rotor in [without_swashplate_phase(), MainRotor::uh60a().unwrap()] {
+    for rotor in [without_swashplate_phase(), with_genhel_swashplate_phase()] {
         let base = trimmed_hover(&rotor, 0.0, 0.0);
         let fwd = trimmed_hover(&rotor, -2.0, 0.0);
         let d_b1c = fwd.beta1c_rad - base.beta1c_rad;

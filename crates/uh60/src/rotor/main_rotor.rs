@@ -7,8 +7,10 @@
 //!   right at psi_b = 90 deg;
 //! - blade pitch
 //!   `theta = theta0 + twist(r) + theta1c cos(psi_b + d_sp) + theta1s sin(psi_b + d_sp) - tan(delta3) beta`
-//!   with the swashplate phase d_sp (GenHel DELSP = -9.7 deg; 0 gives the contract's formula
-//!   exactly); delta3 = 0 on the UH-60A main rotor;
+//!   with `d_sp = RotorConfig::swashplate_phase_rad`, 0 by default: the inputs are the blade pitch
+//!   harmonics of the contract, the mixer (`crate::mixer`) having applied GenHel's swashplate
+//!   phase DELSP = -9.7 deg already. Setting d_sp = DELSP makes the rotor take J-GenHel's
+//!   swashplate cyclic directly (same psi_b convention); delta3 = 0 on the UH-60A main rotor;
 //! - flap beta positive up; multi-blade coordinates
 //!   `beta0 = sum beta_k / 4`, `beta1c = sum beta_k cos psi_k / 2`, `beta1s = sum beta_k sin psi_k / 2`,
 //!   `betad = sum (-1)^k beta_k / 4`; beta1c > 0 is the disk tilted forward (low at the nose,
@@ -59,7 +61,8 @@ pub struct RotorConfig {
     pub elements_per_blade: usize,
     /// Tip-loss factor B: no lift outboard of B R (CR-166309 BTLMR = 0.97; 1 = none, as J-GenHel).
     pub tip_loss_factor: f64,
-    /// Swashplate phase angle added to psi_b in the cyclic pitch, rad (GenHel DELSP).
+    /// Phase added to psi_b in the cyclic pitch, rad: 0 when the inputs are blade pitch
+    /// harmonics (the contract; the mixer applies DELSP), GenHel's DELSP for swashplate cyclic.
     pub swashplate_phase_rad: f64,
     /// Pitch-flap coupling tan(delta3).
     pub delta3_tan: f64,
@@ -105,6 +108,7 @@ struct HubLocation {
 #[derive(Debug, Clone)]
 pub struct MainRotor {
     config: RotorConfig,
+    genhel_swashplate_phase_rad: f64,
     geometry: RotorGeometry,
     blade: MorphingBlade,
     airfoils: RotorAirfoils,
@@ -140,7 +144,7 @@ impl MainRotor {
         let config = RotorConfig {
             elements_per_blade: DEFAULT_ELEMENTS_PER_BLADE,
             tip_loss_factor: mr.tip_loss_factor_cr166309,
-            swashplate_phase_rad: mr.swashplate_phase_angle_deg * DEG_TO_RAD,
+            swashplate_phase_rad: 0.0,
             delta3_tan: (mr.delta3_deg * DEG_TO_RAD).tan(),
             section_model: SectionModel::GenHelTables,
             geometry: BladeGeometry::Morphing,
@@ -157,7 +161,9 @@ impl MainRotor {
         };
         let blade = MorphingBlade::uh60a()?;
         let airfoils = RotorAirfoils::genhel()?;
-        Ok(Self::from_parts(config, geometry, blade, airfoils))
+        let mut rotor = Self::from_parts(config, geometry, blade, airfoils);
+        rotor.genhel_swashplate_phase_rad = mr.swashplate_phase_angle_deg * DEG_TO_RAD;
+        Ok(rotor)
     }
 
     fn from_parts(
@@ -169,6 +175,7 @@ impl MainRotor {
         let (sin_tilt, cos_tilt) = geometry.shaft_forward_tilt_rad.sin_cos();
         Self {
             config,
+            genhel_swashplate_phase_rad: 0.0,
             geometry,
             blade,
             airfoils,
@@ -181,12 +188,20 @@ impl MainRotor {
     /// The same rotor with other modelling choices.
     #[must_use]
     pub fn with_config(&self, config: RotorConfig) -> Self {
-        Self::from_parts(
+        let mut r = Self::from_parts(
             config,
             self.geometry,
             self.blade.clone(),
             self.airfoils.clone(),
-        )
+        );
+        r.genhel_swashplate_phase_rad = self.genhel_swashplate_phase_rad;
+        r
+    }
+
+    /// GenHel's swashplate phase DELSP (rad, -9.7 deg) from the data.
+    #[must_use]
+    pub fn genhel_swashplate_phase_rad(&self) -> f64 {
+        self.genhel_swashplate_phase_rad
     }
 
     #[must_use]
