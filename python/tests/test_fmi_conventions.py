@@ -12,15 +12,27 @@ from test_misuse import fmu, run_case  # noqa: F401  (fixture re-used)
 
 from harness.analytic import Profile
 from harness.fmi2 import OK, STATUS_NAMES, Fmi2Library, Instance
+from harness.misuse import NO_FOLDER_FORMS
 
 VERBOSE = "logAll"
 
 
 def test_resource_location_forms_accepted(fmu, tmp_path) -> None:  # noqa: F811
+    """Every form is accepted at instantiation; with the real folder, in any spelling, the FMU
+    initialises and steps. Without a usable folder an FMU that needs its resources
+    (harness.misuse.REQUIRED_RESOURCES) may instead fail initialisation, but only with fmi2Error
+    and an error line naming the missing file; any other FMU must run."""
     r = run_case("resource_locations", fmu, tmp_path)
-    bad = {k: v for k, v in r["outcome"].items() if v != "ok"}
-    assert not bad, f"resource locations refused: {bad}"
     assert r["survived"]
+    null = [k for k, v in r["outcome"].items() if v == "fmi2Instantiate returned NULL"]
+    assert not null, f"fmi2Instantiate returned NULL for {null}"
+    for label, outcome in r["outcome"].items():
+        if label in NO_FOLDER_FORMS and r["required"] and outcome != "ok":
+            assert outcome == "init error", f"{label}: {outcome}"
+            named = [m for m in r["errors"][label] if any(f in m for f in r["required"])]
+            assert named, f"{label}: no error line names {r['required']}: {r['errors'][label]}"
+        else:
+            assert outcome == "ok", f"{label}: {outcome}; errors: {r['errors'][label]}"
 
 
 def test_logging_honours_filters(fmu, tmp_path) -> None:  # noqa: F811

@@ -240,18 +240,34 @@ def resource_location_forms(root: Path) -> dict[str, str | None]:
     }
 
 
+# FMUs that cannot initialise without a file in their resources folder, and those files: with no
+# folder they may fail fmi2ExitInitializationMode, with fmi2Error and a log line naming the file.
+REQUIRED_RESOURCES = {"DynamicInversionFCS": ["inversion_40kt.json"]}
+# The forms above that give the FMU no usable resources folder.
+NO_FOLDER_FORMS = ["NULL", "empty", "missing folder"]
+
+
 def case_resource_locations(c: Case) -> None:
-    """Every form instantiates, initialises and steps."""
-    outcome = {}
+    """Every form instantiates; the outcome of initialising and stepping, and the error lines
+    logged, per form."""
+    outcome, errors = {}, {}
     for label, uri in resource_location_forms(c.fmu.root).items():
-        inst = Instance(c.lib, c.fmu.guid, uri, name="res", logger=c.logger)
+        log = Logger()
+        inst = Instance(c.lib, c.fmu.guid, uri, name="res", logger=log)
         if not inst:
             outcome[label] = "fmi2Instantiate returned NULL"
-            continue
-        ok = inst.setup(0.0) == OK and inst.enter_init() == OK and inst.exit_init() == OK
-        outcome[label] = "ok" if ok and inst.do_step(0.0, H_S) == OK else "failed after instantiate"
+        elif not (inst.setup(0.0) == OK and inst.enter_init() == OK):
+            outcome[label] = "failed before fmi2ExitInitializationMode"
+        elif (status := inst.exit_init()) != OK:
+            outcome[label] = "init error" if status == ERROR else f"init status {status}"
+        else:
+            outcome[label] = "ok" if inst.do_step(0.0, H_S) == OK else "failed after init"
+        errors[label] = log.messages(ERROR)
+        c.logger.records.extend(log.records)
         inst.free()
     c.result["outcome"] = outcome
+    c.result["errors"] = errors
+    c.result["required"] = REQUIRED_RESOURCES.get(c.fmu.model_identifier, [])
     c.result["status"] = OK if all(v == "ok" for v in outcome.values()) else ERROR
 
 
