@@ -42,3 +42,14 @@ def demo_ssp() -> Path:
 def actuator(actuator_fmu: Path, tmp_path_factory: pytest.TempPathFactory) -> UnpackedFmu:
     """The actuator FMU unzipped once per session (for the raw ctypes tests)."""
     return unpack_fmu(actuator_fmu, tmp_path_factory.mktemp("SpanActuator"))
+
+
+@pytest.fixture(scope="module")
+def vehicle(tmp_path_factory):
+    """The packed vehicle FMU, unzipped once per test module: (model description, folder)."""
+    from fmpy import extract, read_model_description
+
+    fmu = require(DIST_DIR / "SpanMorphUH60.fmu")
+    md = read_model_description(str(fmu))
+    unzipped = extract(str(fmu), unzipdir=str(tmp_path_factory.mktemp("SpanMorphUH60")))
+    return md, unzipped

@@ -5,14 +5,9 @@ fmpy's FMU2Slave (a real master's FMI binding), one fresh instance per run."""
 from __future__ import annotations
 
 import math
-import os
-from pathlib import Path
 
 import numpy as np
 import pytest
-
-from conftest import require
-from harness.paths import DIST_DIR
 
 KT = 1852.0 / 3600.0
 FT = 0.3048
@@ -26,16 +21,6 @@ TRIM_OUT = ["trim.stick.lateral", "trim.stick.longitudinal", "trim.stick.collect
             "trim.throttle", "trim.phi", "trim.theta", "trim.residual"]  # fmt: skip
 INPUTS = ["stick.lateral", "stick.longitudinal", "stick.collective", "pedal", "throttle"]
 BODY = ["body.u", "body.v", "body.w", "body.p", "body.q", "body.r"]
-
-
-@pytest.fixture(scope="module")
-def vehicle(tmp_path_factory):
-    from fmpy import extract, read_model_description
-
-    fmu = require(DIST_DIR / "SpanMorphUH60.fmu")
-    md = read_model_description(str(fmu))
-    unzipped = extract(str(fmu), unzipdir=str(tmp_path_factory.mktemp("SpanMorphUH60")))
-    return md, unzipped
 
 
 class Flight:
@@ -102,7 +87,7 @@ def test_trimmed_hold(vehicle, airspeed_kt: float, radius_ft: float) -> None:
     # flight the body responds during the revolution (rotor-body coupling, the acceleration
     # estimate of the hub terms lagging one sub-step), measured up to 4.5e-3 at 80 kt. The
     # contrast run below shows that a start 1 % of collective off trim fails this bound.
-    assert mean_acc.max() < 10 * TRIM_TOLERANCE, dict(zip(BODY, mean_acc))
+    assert mean_acc.max() < 10 * TRIM_TOLERANCE, dict(zip(BODY, mean_acc, strict=True))
 
     # A few seconds open loop with the trim sticks: no discard, and the flight stays near trim.
     alt0 = f.real(["altitude"])[0]
@@ -112,8 +97,11 @@ def test_trimmed_hold(vehicle, airspeed_kt: float, radius_ft: float) -> None:
     # Accelerations within the bound above move the aircraft by at most a t^2 / 2 = 0.045 m
     # in 3 s (before unstable modes grow, which takes longer at these speeds).
     assert abs(drift[0]) < 0.5 * 10 * TRIM_TOLERANCE * 3.0**2
-    print(f"{airspeed_kt} kt, {radius_ft} ft after {f.t:.2f} s: altitude {drift[0]:+.4f} m, u {drift[1]:+.4f} m/s, "
-          f"theta {math.degrees(drift[2]):+.4f} deg; first-revolution accelerations {mean_acc}")  # fmt: skip
+    print(
+        f"{airspeed_kt} kt, {radius_ft} ft after {f.t:.2f} s: altitude {drift[0]:+.4f} m, "
+        f"u {drift[1]:+.4f} m/s, theta {math.degrees(drift[2]):+.4f} deg; "
+        f"first-revolution accelerations {mean_acc}"
+    )
     f.free()
 
 
@@ -129,7 +117,7 @@ def test_off_trim_start_fails_the_hold_bound(vehicle, airspeed_kt: float) -> Non
     for _ in range(24):
         f.step(h)
     mean_acc = np.abs(f.real(BODY) - x0) / REV_S
-    assert mean_acc.max() > 10 * TRIM_TOLERANCE, dict(zip(BODY, mean_acc))
+    assert mean_acc.max() > 10 * TRIM_TOLERANCE, dict(zip(BODY, mean_acc, strict=True))
     f.free()
 
 
@@ -163,7 +151,8 @@ def test_default_sub_step_is_converged(vehicle) -> None:
     d_fine = np.abs(finals[subs[1]] - finals[subs[2]])
     error_default = np.abs(finals[subs[0]] - finals[subs[2]])
     response = np.abs(finals[subs[2]] - start[subs[2]])
-    print("observed order", dict(zip(names, np.log2(d_coarse / d_fine))))
-    print("default sub-step error / response", dict(zip(names, error_default / response)))
+    print("observed order", dict(zip(names, np.log2(d_coarse / d_fine), strict=True)))
+    relative = dict(zip(names, error_default / response, strict=True))
+    print("default sub-step error / response", relative)
     assert np.all(d_fine < d_coarse), (d_coarse, d_fine)  # converging
     assert np.all(error_default < 1e-2 * response), (error_default, response)

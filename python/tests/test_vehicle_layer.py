@@ -10,10 +10,19 @@ import math
 import threading
 
 import pytest
-
 from conftest import require
-from harness.fmi2 import (DISCARD, ERROR, LAST_SUCCESSFUL_TIME, OK, STATUS_NAMES, TERMINATED,
-                          Fmi2Library, Instance, unpack_fmu)  # fmt: skip
+
+from harness.fmi2 import (
+    DISCARD,
+    ERROR,
+    LAST_SUCCESSFUL_TIME,
+    OK,
+    STATUS_NAMES,
+    TERMINATED,
+    Fmi2Library,  # fmt: skip
+    Instance,
+    unpack_fmu,
+)
 from harness.paths import DIST_DIR
 
 KT = 1852.0 / 3600.0
@@ -67,7 +76,8 @@ def test_non_finite_input_refused_state_untouched(fmu, lib, name: str, value: fl
     inst.logger.clear()
     assert inst.set_real([fmu.var(name).vr], [value]) == ERROR
     assert watch(fmu, inst) == before  # Get is allowed after an error
-    assert any(name in m and "finite" in m for m in inst.logger.messages(ERROR)), inst.logger.messages()
+    errors = inst.logger.messages(ERROR)
+    assert any(name in m and "finite" in m for m in errors), inst.logger.messages()
     inst.free()
 
 
@@ -94,7 +104,8 @@ def test_rotor_collapse_is_a_discard_with_truthful_time(fmu, lib) -> None:
     status = inst.do_step(0.0, 2.0)
     assert status == DISCARD, STATUS_NAMES[status]
     t_last = ctypes.c_double()
-    assert inst.lib.lib.fmi2GetRealStatus(inst.handle, LAST_SUCCESSFUL_TIME, ctypes.byref(t_last)) == OK
+    status = inst.lib.lib.fmi2GetRealStatus(inst.handle, LAST_SUCCESSFUL_TIME, ctypes.byref(t_last))
+    assert status == OK
     assert 0.0 < t_last.value < 2.0
     term = ctypes.c_int()
     assert inst.lib.lib.fmi2GetBooleanStatus(inst.handle, TERMINATED, ctypes.byref(term)) == OK

@@ -18,8 +18,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from conftest import require
+
 from harness.paths import DIST_DIR
 from harness.subproc import run_json
 

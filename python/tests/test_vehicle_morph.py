@@ -13,8 +13,7 @@ import math
 
 import numpy as np
 import pytest
-
-from test_vehicle_flight import KT, FT, Flight, vehicle  # noqa: F401 (fixture)
+from test_vehicle_flight import FT, KT, Flight
 
 R0_FT = 26.8
 RAMP_S = (0.5, 10.5)
