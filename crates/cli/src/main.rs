@@ -3,6 +3,7 @@
 //! `--paper-units` is given. Errors print one line and exit with status 1.
 
 mod condition;
+mod robustness;
 mod table;
 mod vehicle_model;
 
@@ -38,6 +39,8 @@ pub enum CliError {
     Csv(#[from] csv::Error),
     #[error(transparent)]
     Json(#[from] serde_json::Error),
+    #[error(transparent)]
+    Fcs(#[from] fcs::FcsError),
     #[error("trim did not converge: {0}")]
     NotConverged(String),
 }
@@ -109,6 +112,8 @@ enum Command {
         #[arg(long)]
         paper_units: bool,
     },
+    /// Closed-loop poles with the one nominal inversion model around the vehicle at each radius.
+    Robustness(robustness::RobustnessArgs),
 }
 
 fn create(path: &Path) -> Result<Box<dyn Write>, CliError> {
@@ -239,6 +244,10 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 )));
             }
         }
+        Command::Robustness(args) => {
+            let model = vehicle_model::build(cli.config)?;
+            robustness::run(&args, model.as_ref(), &mut stdout)?;
+        }
     }
     Ok(())
 }
@@ -258,7 +267,11 @@ fn print_modes(out: &mut impl Write, modes: &[lti::Mode]) -> io::Result<()> {
             m.natural_frequency_rad_per_s,
             m.damping_ratio,
             m.time_constant_s
-                .map_or("-".to_string(), |t| format!("{t:.3}")),
+                .map_or("-".to_string(), |t| if t.abs() < 1e4 {
+                    format!("{t:.3}")
+                } else {
+                    format!("{t:.2e}")
+                }),
             m.name
         )?;
     }

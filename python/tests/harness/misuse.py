@@ -240,34 +240,35 @@ def resource_location_forms(root: Path) -> dict[str, str | None]:
     }
 
 
-# Forms that name no usable resources folder: an FMU that needs its resources may refuse a later
-# call there, but only with fmi2Error and a logged reason naming them.
-NO_RESOURCES = {"NULL", "empty", "missing folder"}
+# FMUs that cannot initialise without a file in their resources folder, and those files: with no
+# folder they may fail fmi2ExitInitializationMode, with fmi2Error and a log line naming the file.
+REQUIRED_RESOURCES = {"DynamicInversionFCS": ["inversion_40kt.json"]}
+# The forms above that give the FMU no usable resources folder.
+NO_FOLDER_FORMS = ["NULL", "empty", "missing folder"]
 
 
 def case_resource_locations(c: Case) -> None:
-    """Every form instantiates; those naming the real folder also initialise and step."""
-    outcome = {}
+    """Every form instantiates; the outcome of initialising and stepping, and the error lines
+    logged, per form."""
+    outcome, errors = {}, {}
     for label, uri in resource_location_forms(c.fmu.root).items():
         log = Logger()
         inst = Instance(c.lib, c.fmu.guid, uri, name="res", logger=log)
         if not inst:
             outcome[label] = "fmi2Instantiate returned NULL"
-            continue
-        ok = inst.setup(0.0) == OK and inst.enter_init() == OK and inst.exit_init() == OK
-        ok = ok and inst.do_step(0.0, H_S) == OK
-        inst.free()
-        explained = any(r.status >= ERROR and "resource" in r.message.lower() for r in log.records)
-        if ok:
-            outcome[label] = "ok"
-        elif label in NO_RESOURCES and explained:
-            outcome[label] = "refused later, with a logged reason"
+        elif not (inst.setup(0.0) == OK and inst.enter_init() == OK):
+            outcome[label] = "failed before fmi2ExitInitializationMode"
+        elif (status := inst.exit_init()) != OK:
+            outcome[label] = "init error" if status == ERROR else f"init status {status}"
         else:
-            outcome[label] = f"failed after instantiate: {log.messages(ERROR)[:2]}"
+            outcome[label] = "ok" if inst.do_step(0.0, H_S) == OK else "failed after init"
+        errors[label] = log.messages(ERROR)
+        c.logger.records.extend(log.records)
+        inst.free()
     c.result["outcome"] = outcome
-    c.result["status"] = (
-        OK if all(v.startswith(("ok", "refused")) for v in outcome.values()) else ERROR
-    )
+    c.result["errors"] = errors
+    c.result["required"] = REQUIRED_RESOURCES.get(c.fmu.model_identifier, [])
+    c.result["status"] = OK if all(v == "ok" for v in outcome.values()) else ERROR
 
 
 def _quiet_run(c: Case, logging_on: bool, categories: list[str] | None) -> list[dict]:
