@@ -4,6 +4,7 @@
 
 mod condition;
 mod table;
+mod validate;
 mod vehicle_model;
 
 use std::fs::File;
@@ -108,6 +109,12 @@ enum Command {
         /// Files in the paper's units instead of SI.
         #[arg(long)]
         paper_units: bool,
+    },
+    /// Run the validation against GENHEL, J-GenHel and the paper; print the markdown report.
+    Validate {
+        /// Also write the report to this file (and the doublet overlay CSV beside it).
+        #[arg(long)]
+        write_report: Option<PathBuf>,
     },
 }
 
@@ -238,6 +245,9 @@ fn run(cli: Cli) -> Result<(), CliError> {
                     rows.len()
                 )));
             }
+        }
+        Command::Validate { write_report } => {
+            validate::run(&mut stdout, write_report.as_deref())?;
         }
     }
     Ok(())

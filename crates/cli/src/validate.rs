@@ -1,0 +1,576 @@
+//! `spanmorph validate`: the vehicle model against independent references, as markdown tables.
+//!
+//! 1. GENHEL's TM-85890 Table 4 trim sweep (16,400 lb) with the FAA 14 CFR Part 60 tolerances;
+//! 2. J-GenHel's 80 kt trim state and open-loop lateral doublet (16,000 lb), model to model;
+//! 3. J-GenHel's reduced-model rate derivatives and control power at 0, 80, 160 kt;
+//! 4. the paper's calibration point and the span-morphing trims at 40 kt (study aircraft).
+//!
+//! Reference numbers are read from the data files shipped with `uh60`; nothing here is fitted.
+//! The J-GenHel numbers come from J-GenHel (U. Saetti, J. Horn; MIT licence).
+
+use std::fmt::Write as _;
+use std::io::Write;
+use std::path::Path;
+
+use uh60::linearize::{linearize, Linearization, LinearizeOptions};
+use uh60::rotor::MainRotor;
+use uh60::trim::{trim, LateralConstraint, TrimOptions, TrimRequest, TrimResult};
+use uh60::units::{FT_TO_M, HP_TO_W, KT_TO_M_PER_S, M_TO_FT, RAD_TO_DEG};
+use uh60::vehicle::{AccelEstimate, Environment, Vehicle, VehicleConfig, DEFAULT_STEP_S};
+
+use crate::CliError;
+
+/// FAA 14 CFR Part 60 (FFS level D trim tolerances): attitudes +-1.5 deg, controls +-5 % of travel.
+const PART60_ATTITUDE_DEG: f64 = 1.5;
+const PART60_CONTROL_PCT: f64 = 5.0;
+/// GenHel's radius (26.83 ft): the TM-85890 and J-GenHel runs are at the unmorphed rotor.
+const GENHEL_RADIUS_FT: f64 = 26.83;
+/// TM-85890 rigging (`[controls.tm85890_rigging_secondary]`): root collective pitch at the bottom
+/// of the stick and its gain, rad and rad/in.
+const TM_C5_RAD: f64 = 0.2286;
+const TM_C6_RAD_PER_IN: f64 = 0.02792;
+/// J-GenHel's collective map (`[controls.jgenhel_mixer_affine_equivalent]`, the model's mixer):
+/// theta0 = 10.1111 deg + 0.15636 deg/% * collective.
+const JG_THETA0_BIAS_DEG: f64 = 10.1111;
+const JG_THETA0_DEG_PER_PCT: f64 = 0.15636;
+
+fn vehicle(cfg: &VehicleConfig) -> Result<Vehicle<MainRotor>, CliError> {
+    Vehicle::new(cfg).map_err(|e| CliError::Model(e.to_string()))
+}
+
+fn warm(previous: Option<&TrimResult>) -> TrimOptions {
+    let mut o = TrimOptions::default();
+    if let Some(p) = previous {
+        o.initial_sticks_pct = [
+            p.inputs.lateral_pct,
+            p.inputs.longitudinal_pct,
+            p.inputs.collective_pct,
+            p.inputs.pedal_pct,
+        ];
+        o.initial_theta_rad = p.theta_rad;
+    }
+    o
+}
+
+fn level(kt: f64, altitude_ft: f64, radius_ft: f64, zero_bank: bool) -> TrimRequest {
+    let mut r = TrimRequest::level(
+        kt * KT_TO_M_PER_S,
+        altitude_ft * FT_TO_M,
+        radius_ft * FT_TO_M,
+    );
+    if zero_bank {
+        r.lateral = LateralConstraint::ZeroBank;
+    }
+    r
+}
+
+fn converged(r: TrimResult, what: &str) -> Result<TrimResult, CliError> {
+    if r.converged {
+        Ok(r)
+    } else {
+        Err(CliError::NotConverged(format!("{what}: {}", r.message)))
+    }
+}
+
+fn cell(model: f64, reference: f64, tol: f64) -> String {
+    let d = model - reference;
+    let mark = if d.abs() <= tol { "pass" } else { "FAIL" };
+    format!("{model:.1} / {reference:.1} / {d:+.1} {mark}")
+}
+
+fn rel(model: f64, reference: f64) -> f64 {
+    100.0 * (model - reference) / reference.abs()
+}
+
+fn csv_rows(text: &str) -> Result<Vec<csv::StringRecord>, CliError> {
+    let mut rdr = csv::Reader::from_reader(text.as_bytes());
+    Ok(rdr.records().collect::<Result<_, _>>()?)
+}
+
+fn num(rec: &csv::StringRecord, i: usize) -> Result<f64, CliError> {
+    rec.get(i)
+        .and_then(|s| s.trim().parse::<f64>().ok())
+        .ok_or_else(|| CliError::Model(format!("bad reference field {i} in {rec:?}")))
+}
+
+/// Section 1: TM-85890 Table 4.
+fn genhel_table4(md: &mut String) -> Result<(), CliError> {
+    let v = vehicle(&VehicleConfig::genhel_16400())?;
+    let rows = csv_rows(uh60::data::TRIM_GENHEL_TM85890_TABLE4)?;
+    writeln!(
+        md,
+        "## 1. GENHEL trim sweep, TM-85890 Table 4 (16,400 lb)\n"
+    )
+    .ok();
+    writeln!(
+        md,
+        "Level flight, sea level, R = {GENHEL_RADIUS_FT} ft, zero sideslip below 60 kt and zero bank \
+         from 60 kt (Table 4 gives phi = 0 there). Stick % from TM-85890 inches: cyclic 50 % + 10 %/in \
+         (longitudinal + aft, TM sign), collective 10 %/in from the bottom, pedal 50 % + 100/5.38 %/in. \
+         Cells: model / GENHEL / difference, Part 60 pass/fail (attitudes +-{PART60_ATTITUDE_DEG} deg, \
+         controls +-{PART60_CONTROL_PCT} % of travel).\n"
+    )
+    .ok();
+    writeln!(
+        md,
+        "| kt | lat % | lon % | col % | ped % | theta deg | phi deg |"
+    )
+    .ok();
+    writeln!(md, "|---|---|---|---|---|---|---|").ok();
+    let mut angles = String::new();
+    writeln!(
+        angles,
+        "\nCollective as blade root pitch (twist zero), deg: the model's trim theta0 against GENHEL's \
+         stick inches through J-GenHel's map (the model's mixer) and through TM-85890's own rigging \
+         (C5 + C6 x inches), with the main-rotor thrust.\n\n\
+         | kt | model theta0 | GENHEL via J-GenHel map | GENHEL via TM-85890 rigging | model - JG map | model thrust lbf |\n\
+         |---|---|---|---|---|---|"
+    )
+    .ok();
+    let (mut pass, mut total) = (0, 0);
+    let mut previous: Option<TrimResult> = None;
+    for rec in &rows {
+        let kt = num(rec, 0)?;
+        let (lon_in, lat_in, col_in, ped_in) =
+            (num(rec, 1)?, num(rec, 3)?, num(rec, 4)?, num(rec, 5)?);
+        let (theta_g, phi_g) = (num(rec, 6)?, num(rec, 7)?);
+        let r = converged(
+            trim(
+                &v,
+                &level(kt, 0.0, GENHEL_RADIUS_FT, kt >= 60.0),
+                &warm(previous.as_ref()),
+            )?,
+            &format!("Table 4, {kt} kt"),
+        )?;
+        let genhel = [
+            50.0 + 10.0 * lat_in,
+            50.0 + 10.0 * lon_in,
+            10.0 * col_in,
+            50.0 + 100.0 / 5.38 * ped_in,
+            theta_g,
+            phi_g,
+        ];
+        let model = [
+            r.inputs.lateral_pct,
+            r.inputs.longitudinal_pct,
+            r.inputs.collective_pct,
+            r.inputs.pedal_pct,
+            r.theta_rad * RAD_TO_DEG,
+            r.phi_rad * RAD_TO_DEG,
+        ];
+        let mut cells = Vec::new();
+        for (i, (m, g)) in model.iter().zip(&genhel).enumerate() {
+            let tol = if i < 4 {
+                PART60_CONTROL_PCT
+            } else {
+                PART60_ATTITUDE_DEG
+            };
+            total += 1;
+            if (m - g).abs() <= tol {
+                pass += 1;
+            }
+            cells.push(cell(*m, *g, tol));
+        }
+        writeln!(md, "| {kt:.0} | {} |", cells.join(" | ")).ok();
+        let th0 = r.observed.theta0_rad * RAD_TO_DEG;
+        let jg = JG_THETA0_BIAS_DEG + JG_THETA0_DEG_PER_PCT * 10.0 * col_in;
+        let tm = (TM_C5_RAD + TM_C6_RAD_PER_IN * col_in) * RAD_TO_DEG;
+        writeln!(
+            angles,
+            "| {kt:.0} | {th0:.2} | {jg:.2} | {tm:.2} | {:+.2} | {:.0} |",
+            th0 - jg,
+            r.observed.thrust_n / uh60::units::LBF_TO_N
+        )
+        .ok();
+        previous = Some(r);
+    }
+    writeln!(md, "\nPart 60: {pass} of {total} cells within tolerance.").ok();
+    md.push_str(&angles);
+    md.push('\n');
+    Ok(())
+}
+
+/// Revolution means of the linear states (the linearisation's operating point).
+fn mean_state(lin: &Linearization, name: &str) -> Result<f64, CliError> {
+    let i = lin.full.state_index(name)?;
+    Ok(lin.full.operating_point.state_trim[i])
+}
+
+/// Section 2: J-GenHel's 80 kt trim state and doublet. Returns the 80 kt linearisation for reuse.
+fn jgenhel_80kt(md: &mut String, doublet_csv: Option<&Path>) -> Result<(), CliError> {
+    let v = vehicle(&VehicleConfig::genhel_16000())?;
+    let t = converged(
+        trim(
+            &v,
+            &level(80.0, 0.0, GENHEL_RADIUS_FT, true),
+            &TrimOptions::default(),
+        )?,
+        "J-GenHel 80 kt",
+    )?;
+    let lin = linearize(&v, &t, &LinearizeOptions::default())?;
+    let jg: Vec<(String, f64)> = csv_rows(uh60::data::JGENHEL_80KT_TRIM_STATE)?
+        .iter()
+        .map(|r| Ok((r[1].to_string(), num(r, 2)?)))
+        .collect::<Result<_, CliError>>()?;
+    let g = |name: &str| jg.iter().find(|(n, _)| n == name).map_or(f64::NAN, |x| x.1);
+    writeln!(md, "## 2. J-GenHel 80 kt (16,000 lb), model to model\n").ok();
+    writeln!(
+        md,
+        "Level, sea level, zero bank, R = {GENHEL_RADIUS_FT} ft. Flapping and inflow: the model's \
+         revolution means (multi-blade coordinates, psi from the tail, beta1c > 0 = disk tilted \
+         forward); J-GenHel's values are its trim state at psi = 0 (it also has lead-lag).\n\n\
+         | quantity | model | J-GenHel | difference |\n|---|---|---|---|"
+    )
+    .ok();
+    let body = t.vehicle_state().body;
+    let mut row = |name: &str, m: f64, j: f64| {
+        writeln!(md, "| {name} | {m:.4} | {j:.4} | {:+.4} |", m - j).ok();
+    };
+    row("u, ft/s", body.u * M_TO_FT, g("u_fps"));
+    row("v, ft/s", body.v * M_TO_FT, g("v_fps"));
+    row("w, ft/s", body.w * M_TO_FT, g("w_fps"));
+    row(
+        "theta, deg",
+        t.theta_rad * RAD_TO_DEG,
+        g("theta_rad") * RAD_TO_DEG,
+    );
+    row(
+        "phi, deg",
+        t.phi_rad * RAD_TO_DEG,
+        g("phi_rad") * RAD_TO_DEG,
+    );
+    for (ours, theirs) in [
+        ("beta0", "beta0_rad"),
+        ("beta1c", "beta1c_rad"),
+        ("beta1s", "beta1s_rad"),
+        ("betad", "betad_rad"),
+    ] {
+        row(
+            &format!("{ours}, deg"),
+            mean_state(&lin, ours)? * RAD_TO_DEG,
+            g(theirs) * RAD_TO_DEG,
+        );
+    }
+    for name in ["lambda0", "lambda1s", "lambda1c"] {
+        row(name, mean_state(&lin, name)?, g(name));
+    }
+    writeln!(
+        md,
+        "\nModel trim sticks (lat, lon, col, ped %): {:.1}, {:.1}, {:.1}, {:.1} (J-GenHel did not save \
+         its trim controls).\n",
+        t.inputs.lateral_pct, t.inputs.longitudinal_pct, t.inputs.collective_pct, t.inputs.pedal_pct
+    )
+    .ok();
+
+    // Lateral doublet about trim, open loop: +5 % for 1-3 s, -5 % for 3-5 s.
+    let env = Environment::sea_level();
+    let mut x = t.vehicle_state();
+    let u0 = t.vehicle_controls();
+    let mut acc = AccelEstimate::steady(&x.body);
+    let dt = DEFAULT_STEP_S;
+    let n = (10.0 / dt).round() as usize;
+    let (theta0, phi0) = (x.body.theta, x.body.phi);
+    // (t, p, q, r, dphi, dtheta), rad and rad/s.
+    let mut ours: Vec<[f64; 6]> = Vec::with_capacity(n + 1);
+    ours.push([0.0, x.body.p, x.body.q, x.body.r, 0.0, 0.0]);
+    for k in 0..n {
+        let time = k as f64 * dt + 0.5 * dt;
+        let mut u = u0;
+        if (1.0..3.0).contains(&time) {
+            u.lateral_pct += 5.0;
+        } else if (3.0..5.0).contains(&time) {
+            u.lateral_pct -= 5.0;
+        }
+        v.step(&mut x, &u, &env, &mut acc, dt);
+        ours.push([
+            (k + 1) as f64 * dt,
+            x.body.p,
+            x.body.q,
+            x.body.r,
+            x.body.phi - phi0,
+            x.body.theta - theta0,
+        ]);
+    }
+    let theirs: Vec<[f64; 6]> = csv_rows(uh60::data::JGENHEL_80KT_LATERAL_DOUBLET_RESPONSE)?
+        .iter()
+        .map(|r| {
+            Ok([
+                num(r, 0)?,
+                num(r, 4)?,
+                num(r, 5)?,
+                num(r, 6)?,
+                num(r, 7)? - g("phi_rad"),
+                num(r, 8)? - g("theta_rad"),
+            ])
+        })
+        .collect::<Result<_, CliError>>()?;
+    let at = |s: &[[f64; 6]], time: f64| -> [f64; 6] {
+        *s.iter()
+            .min_by(|a, b| (a[0] - time).abs().total_cmp(&(b[0] - time).abs()))
+            .expect("non-empty")
+    };
+    writeln!(
+        md,
+        "Lateral doublet (+5 % 1-3 s, -5 % 3-5 s about trim, open loop; model RK4 at {dt} s). \
+         Cells model / J-GenHel; rates deg/s, attitude changes deg.\n\n\
+         | t s | p | q | r | d phi | d theta |\n|---|---|---|---|---|---|"
+    )
+    .ok();
+    for time in [1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0] {
+        let (a, b) = (at(&ours, time), at(&theirs, time));
+        let cells: Vec<String> = (1..6)
+            .map(|i| format!("{:.2} / {:.2}", a[i] * RAD_TO_DEG, b[i] * RAD_TO_DEG))
+            .collect();
+        writeln!(md, "| {time:.1} | {} |", cells.join(" | ")).ok();
+    }
+    let peak = |s: &[[f64; 6]]| -> [f64; 6] {
+        *s.iter()
+            .filter(|r| r[0] <= 3.0)
+            .max_by(|a, b| a[1].abs().total_cmp(&b[1].abs()))
+            .expect("non-empty")
+    };
+    let (pa, pb) = (peak(&ours), peak(&theirs));
+    writeln!(
+        md,
+        "\nPeak roll rate in the first pulse (t <= 3 s): model {:.2} deg/s at {:.2} s, J-GenHel {:.2} \
+         deg/s at {:.2} s ({:+.0} %).\n",
+        pa[1] * RAD_TO_DEG,
+        pa[0],
+        pb[1] * RAD_TO_DEG,
+        pb[0],
+        rel(pa[1], pb[1])
+    )
+    .ok();
+    if let Some(path) = doublet_csv {
+        let mut w = csv::Writer::from_path(path)?;
+        w.write_record([
+            "time_s",
+            "p_model_radps",
+            "q_model_radps",
+            "r_model_radps",
+            "dphi_model_rad",
+            "dtheta_model_rad",
+            "p_jgenhel_radps",
+            "q_jgenhel_radps",
+            "r_jgenhel_radps",
+            "dphi_jgenhel_rad",
+            "dtheta_jgenhel_rad",
+        ])?;
+        for b in &theirs {
+            let a = at(&ours, b[0]);
+            let mut rec = vec![format!("{:.2}", b[0])];
+            rec.extend(a[1..].iter().chain(&b[1..]).map(|x| format!("{x:.6e}")));
+            w.write_record(&rec)?;
+        }
+        w.flush()?;
+        writeln!(md, "Overlay data: `{}`.\n", path.display()).ok();
+    }
+    Ok(())
+}
+
+/// Section 3: reduced-model rate derivatives and control power.
+fn jgenhel_derivatives(md: &mut String) -> Result<(), CliError> {
+    let v = vehicle(&VehicleConfig::genhel_16000())?;
+    let rates = csv_rows(uh60::data::JGENHEL_RATE_DERIVATIVES)?;
+    let power = csv_rows(uh60::data::JGENHEL_CONTROL_POWER)?;
+    writeln!(
+        md,
+        "## 3. Reduced-model rate derivatives and control power vs J-GenHel (16,000 lb)\n"
+    )
+    .ok();
+    writeln!(
+        md,
+        "8-state model (flap and inflow residualised, propulsion held), level, sea level, zero bank \
+         from 80 kt. Cells: model / J-GenHel / difference % (1/s; control power rad/s^2 per %). \
+         Dominant terms (on-axis damping and control power) marked ok when within 20 %.\n\n\
+         | kt | row | d/dp | d/dq | d/dr |\n|---|---|---|---|---|"
+    )
+    .ok();
+    let mut cp =
+        String::from("\n| kt | L_dlat | M_dlon | N_dped | L_dped |\n|---|---|---|---|---|\n");
+    let mut previous: Option<TrimResult> = None;
+    let mut notes = String::new();
+    // Intermediate speeds only carry the warm start to 160 kt.
+    for kt in [0.0, 40.0, 80.0, 120.0, 160.0] {
+        let mut t = trim(
+            &v,
+            &level(kt, 0.0, GENHEL_RADIUS_FT, kt >= 60.0),
+            &warm(previous.as_ref()),
+        )?;
+        if !t.converged && kt >= 60.0 {
+            // Reported, not hidden: fall back to zero sideslip (the bank angle is then trimmed).
+            writeln!(
+                notes,
+                "- {kt:.0} kt: the zero-bank trim did not converge ({}); this row is at zero \
+                 sideslip instead (phi trimmed).",
+                t.message
+            )
+            .ok();
+            t = trim(
+                &v,
+                &level(kt, 0.0, GENHEL_RADIUS_FT, false),
+                &warm(previous.as_ref()),
+            )?;
+        }
+        let t = converged(t, &format!("derivatives, {kt} kt"))?;
+        if !rates.iter().any(|r| num(r, 0).ok() == Some(kt)) {
+            previous = Some(t);
+            continue;
+        }
+        let lin = linearize(&v, &t, &LinearizeOptions::default())?;
+        let red = &lin.reduced;
+        for rec in rates.iter().filter(|r| num(r, 0).ok() == Some(kt)) {
+            let row = rec[1].trim_end_matches("dot").to_string();
+            let mut cells = Vec::new();
+            for (j, col) in ["p", "q", "r"].iter().enumerate() {
+                let m = red.a_by_name(&row, col)?;
+                let g = num(rec, 2 + j)?;
+                let mark = if row == *col {
+                    if (m - g).abs() <= 0.2 * g.abs() {
+                        " ok"
+                    } else {
+                        " no"
+                    }
+                } else {
+                    ""
+                };
+                cells.push(format!("{m:.2} / {g:.2} / {:+.0} %{mark}", rel(m, g)));
+            }
+            writeln!(md, "| {kt:.0} | {}dot | {} |", row, cells.join(" | ")).ok();
+        }
+        let b = &red.input_group("controls")?.b;
+        let (ip, iq, ir) = (
+            red.state_index("p")?,
+            red.state_index("q")?,
+            red.state_index("r")?,
+        );
+        let ours = [b[(ip, 0)], b[(iq, 1)], b[(ir, 3)], b[(ip, 3)]];
+        if let Some(rec) = power.iter().find(|r| num(r, 0).ok() == Some(kt)) {
+            let cells: Vec<String> = ours
+                .iter()
+                .enumerate()
+                .map(|(j, m)| match num(rec, 1 + j) {
+                    Ok(g) => {
+                        let mark = if j < 3 && (m - g).abs() <= 0.2 * g.abs() {
+                            " ok"
+                        } else if j < 3 {
+                            " no"
+                        } else {
+                            ""
+                        };
+                        format!("{m:.3} / {g:.3} / {:+.0} %{mark}", rel(*m, g))
+                    }
+                    Err(_) => format!("{m:.3} / - "),
+                })
+                .collect();
+            writeln!(cp, "| {kt:.0} | {} |", cells.join(" | ")).ok();
+        }
+        previous = Some(t);
+    }
+    md.push_str(&cp);
+    md.push('\n');
+    if !notes.is_empty() {
+        md.push_str(&notes);
+        md.push('\n');
+    }
+    Ok(())
+}
+
+/// Section 4: calibration point and morphing trims (study aircraft, 40 kt, 200 ft).
+fn morphing(md: &mut String) -> Result<(), CliError> {
+    let v = vehicle(&VehicleConfig::study())?;
+    writeln!(
+        md,
+        "## 4. Calibration point and span morphing (18,300 lb, 40 kt, ISA, 200 ft)\n"
+    )
+    .ok();
+    let radii = [22.8, 24.8, 26.8, 28.8, 30.3, 31.5];
+    let mut results = Vec::new();
+    for r_ft in radii {
+        results.push(converged(
+            trim(
+                &v,
+                &level(40.0, 200.0, r_ft, false),
+                &TrimOptions::default(),
+            )?,
+            &format!("morphing, R = {r_ft} ft"),
+        )?);
+    }
+    let base = &results[2];
+    let o = &base.observed;
+    let paper = [
+        ("theta0, deg", o.theta0_rad * RAD_TO_DEG, 15.6),
+        ("theta1s, deg", o.theta1s_rad * RAD_TO_DEG, -3.38),
+        ("theta1c, deg", o.theta1c_rad * RAD_TO_DEG, 1.74),
+        ("theta0TR, deg", o.theta0_tr_rad * RAD_TO_DEG, 13.80),
+        ("phi, deg", base.phi_rad * RAD_TO_DEG, -1.12),
+        ("theta, deg", base.theta_rad * RAD_TO_DEG, 2.35),
+        ("induced power, hp", o.power_induced_w / HP_TO_W, 853.9),
+        ("profile power, hp", o.power_profile_w / HP_TO_W, 340.7),
+        (
+            "total main-rotor power, hp",
+            o.power_total_w / HP_TO_W,
+            1194.6,
+        ),
+    ];
+    writeln!(md, "Calibration point (R = 26.8 ft; the paper's own model's trim):\n\n| quantity | model | paper | difference |\n|---|---|---|---|").ok();
+    for (name, m, p) in paper {
+        writeln!(md, "| {name} | {m:.2} | {p:.2} | {:+.2} |", m - p).ok();
+    }
+    writeln!(
+        md,
+        "\nMorphing trims (beta0: coning on the periodic orbit at psi = 0; powers main rotor, hp; torque kN m):\n\n\
+         | R ft | theta0 | theta1s | theta1c | theta0TR | phi | theta | beta0 | torque | P_ind | P_prof | P_tot |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|---|"
+    )
+    .ok();
+    for (r_ft, t) in radii.iter().zip(&results) {
+        let o = &t.observed;
+        let beta0 = t.vehicle_state().rotor.beta.iter().sum::<f64>() / 4.0;
+        writeln!(
+            md,
+            "| {r_ft:.1} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {:.1} | {:.0} | {:.0} | {:.0} |",
+            o.theta0_rad * RAD_TO_DEG,
+            o.theta1s_rad * RAD_TO_DEG,
+            o.theta1c_rad * RAD_TO_DEG,
+            o.theta0_tr_rad * RAD_TO_DEG,
+            t.phi_rad * RAD_TO_DEG,
+            t.theta_rad * RAD_TO_DEG,
+            beta0 * RAD_TO_DEG,
+            o.torque_nm / 1e3,
+            o.power_induced_w / HP_TO_W,
+            o.power_profile_w / HP_TO_W,
+            o.power_total_w / HP_TO_W,
+        )
+        .ok();
+    }
+    md.push('\n');
+    Ok(())
+}
+
+const HEADER: &str = "# Validation of the vehicle model\n\n\
+Generated by `spanmorph validate --write-report docs/validation.md` (release build); the analysis \
+section at the end is kept in `crates/cli/src/validate.rs`. Tests: \
+`crates/uh60/tests/validation_*.rs`. Model-to-model numbers from J-GenHel (U. Saetti, J. Horn; MIT \
+licence); GENHEL numbers from NASA TM-85890 Table 4.\n\n";
+
+const ANALYSIS: &str = "## Analysis\n\nTo be written.\n";
+
+/// Runs every section, prints the report and optionally writes it.
+pub fn run(out: &mut impl Write, write_report: Option<&Path>) -> Result<(), CliError> {
+    let mut md = String::from(HEADER);
+    genhel_table4(&mut md)?;
+    let csv_path = write_report.map(|p| p.with_file_name("validation_doublet_80kt.csv"));
+    jgenhel_80kt(&mut md, csv_path.as_deref())?;
+    jgenhel_derivatives(&mut md)?;
+    morphing(&mut md)?;
+    md.push_str(ANALYSIS);
+    out.write_all(md.as_bytes())?;
+    if let Some(path) = write_report {
+        std::fs::write(path, &md).map_err(|source| CliError::File {
+            path: path.to_path_buf(),
+            source,
+        })?;
+    }
+    Ok(())
+}
