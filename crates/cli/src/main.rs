@@ -5,6 +5,7 @@
 mod condition;
 mod robustness;
 mod table;
+mod validate;
 mod vehicle_model;
 
 use std::fs::File;
@@ -114,6 +115,12 @@ enum Command {
     },
     /// Closed-loop poles with the one nominal inversion model around the vehicle at each radius.
     Robustness(robustness::RobustnessArgs),
+    /// Run the validation against GENHEL, J-GenHel and the paper; print the markdown report.
+    Validate {
+        /// Also write the report to this file (and the doublet overlay CSV beside it).
+        #[arg(long)]
+        write_report: Option<PathBuf>,
+    },
 }
 
 fn create(path: &Path) -> Result<Box<dyn Write>, CliError> {
@@ -247,6 +254,9 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Robustness(args) => {
             let model = vehicle_model::build(cli.config)?;
             robustness::run(&args, model.as_ref(), &mut stdout)?;
+        }
+        Command::Validate { write_report } => {
+            validate::run(&mut stdout, write_report.as_deref())?;
         }
     }
     Ok(())
