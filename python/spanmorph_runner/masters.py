@@ -1,0 +1,138 @@
+"""The same closed-loop flight in libcosim and ecos, straight from the SSP, for cross-checks.
+
+Each run belongs in its own process (`python -m spanmorph_runner.masters ...`): both masters take
+the host down with a segmentation fault when an FMU misbehaves. Output: JSON {"time": [...],
+"<component>.<variable>": [...]} with one row per communication point after the start.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import sys
+import tempfile
+import zipfile
+from pathlib import Path
+from xml.etree import ElementTree
+
+from fmpy import read_model_description
+
+from spanmorph_runner.ssp import read_ssp
+
+NS_PER_S = 1_000_000_000
+
+
+def with_set_first(ssp: Path, set_name: str, out: Path) -> Path:
+    """A copy of `ssp` whose components bind `set_name` first: libcosim applies each component's
+    first binding (its C API takes no set name). Only the order of bindings changes."""
+    for prefix, uri in (
+        ("ssd", "http://ssp-standard.org/SSP1/SystemStructureDescription"),
+        ("ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon"),
+        ("ssv", "http://ssp-standard.org/SSP1/SystemStructureParameterValues"),
+    ):
+        ElementTree.register_namespace(prefix, uri)
+    with zipfile.ZipFile(ssp) as z:
+        root = ElementTree.fromstring(z.read("SystemStructure.ssd"))
+    for block in root.iter():
+        if not block.tag.endswith("ParameterBindings"):
+            continue
+        bindings = list(block)
+        chosen = [
+            b for b in bindings if (b.get("source") or "").startswith(f"resources/{set_name}.")
+        ]
+        for b in bindings:
+            block.remove(b)
+        for b in chosen + [b for b in bindings if b not in chosen]:
+            block.append(b)
+    ssd = ElementTree.tostring(root, xml_declaration=True, encoding="UTF-8")
+    shutil.copyfile(ssp, out)
+    with zipfile.ZipFile(ssp) as zin, zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as zout:
+        for item in zin.infolist():
+            zout.writestr(
+                item, ssd if item.filename == "SystemStructure.ssd" else zin.read(item.filename)
+            )
+    return out
+
+
+def _vrs(ssp: Path, tmp: Path, signals: list[str]) -> dict[str, tuple[str, int]]:
+    system = read_ssp(ssp)
+    paths = system.extract_fmus(tmp / "fmus")
+    mds = {c: read_model_description(str(p)) for c, p in paths.items()}
+    out = {}
+    for s in signals:
+        comp, var = s.split(".", 1)
+        (v,) = [v for v in mds[comp].modelVariables if v.name == var]
+        out[s] = (comp, v.valueReference)
+    return out
+
+
+def run_libcosim(ssp: Path, set_name: str, signals: list[str], step_s: float, n: int) -> dict:
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        vrs = _vrs(ssp, tmp, signals)
+        selected = with_set_first(ssp, set_name, tmp / ssp.name)
+        ex = CosimExecution.from_ssp_file(str(selected), round(step_s * NS_PER_S))
+        obs = CosimObserver.create_last_value()
+        assert ex.add_observer(obs), "libcosim refused the observer"
+        index = {c: ex.slave_index_from_instance_name(c) for c, _ in vrs.values()}
+        rows: dict[str, list] = {"time": []} | {s: [] for s in signals}
+        for _ in range(n):
+            assert ex.step(1), "libcosim step failed"
+            rows["time"].append(ex.status().current_time / NS_PER_S)
+            for s in signals:
+                comp, vr = vrs[s]
+                rows[s].append(float(obs.last_real_values(index[comp], [vr])[0]))
+        return rows
+
+
+def run_ecos(ssp: Path, set_name: str, signals: list[str], step_s: float, n: int) -> dict:
+    from ecospy import EcosSimulation
+
+    sim = EcosSimulation(ssp_path=str(ssp), step_size=step_s)
+    assert sim.init(parameter_set=set_name), f"ecos init with parameter set {set_name!r} failed"
+    rows: dict[str, list] = {"time": []} | {s: [] for s in signals}
+    keys = {s: "::".join(s.split(".", 1)) for s in signals}
+    for _ in range(n):
+        rows["time"].append(float(sim.step(1)))
+        for s in signals:
+            rows[s].append(float(sim.get_real(keys[s])))
+    sim.terminate()
+    sim.free()
+    return rows
+
+
+def run_fmpy(ssp: Path, set_name: str, signals: list[str], step_s: float, n: int) -> dict:
+    from spanmorph_runner.cosim import fly
+
+    with tempfile.TemporaryDirectory() as tmp:
+        run = fly(read_ssp(ssp), set_name, Path(tmp), n * step_s, step_s)
+    rows = {"time": [float(t) for t in run.time_s[1:]]}
+    for s in signals:
+        rows[s] = [float(v) for v in run.get(s)[1:]]
+    return rows
+
+
+RUNNERS = {"fmpy": run_fmpy, "libcosim": run_libcosim, "ecos": run_ecos}
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("master", choices=sorted(RUNNERS))
+    p.add_argument("--ssp", type=Path, required=True)
+    p.add_argument("--set", dest="set_name", required=True)
+    p.add_argument("--signals", required=True, help="comma-separated component.variable names")
+    p.add_argument("--step", type=float, default=0.01)
+    p.add_argument("--steps", type=int, required=True)
+    p.add_argument("--out", type=Path, required=True)
+    a = p.parse_args(argv)
+    rows = RUNNERS[a.master](a.ssp, a.set_name, a.signals.split(","), a.step, a.steps)
+    a.out.write_text(json.dumps(rows))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

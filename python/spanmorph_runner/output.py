@@ -1,0 +1,29 @@
+"""Per-run files: the CSV of every signal (SI, units in the header) and the JSON summary."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from spanmorph_runner.cosim import RunResult
+
+
+def write_csv(run: RunResult, path: Path) -> Path:
+    header = ["time [s]"] + [f"{c.name} [{c.unit or '1'}]" for c in run.columns]
+    data = np.column_stack([run.time_s, run.values])
+    # %.17g keeps every bit (the CSV is the record of the run); written in one call for speed.
+    np.savetxt(path, data, delimiter=",", header=",".join(header), comments="", fmt="%.17g")
+    return path
+
+
+def read_csv(path: Path) -> tuple[list[str], np.ndarray]:
+    with open(path) as f:
+        header = f.readline().rstrip("\n").split(",")
+    return header, np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+
+
+def write_json(summary: dict, path: Path) -> Path:
+    path.write_text(json.dumps(summary, indent=2) + "\n")
+    return path
