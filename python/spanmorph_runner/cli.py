@@ -57,9 +57,7 @@ def run_one(
     run = cosim.fly(system, name, work, stop_s, step_s, Progress(name, show_progress))
     t_sim = time.perf_counter() - t0
     s = summary.summarise(run, sc)
-    s["trim_end"] = summary.trim_table(
-        cosim.trim_point(system, name, work, sc.target_radius_ft * 0.3048)
-    )
+    s["trim_end"] = summary.trim_table(cosim.trim_point(system, name, work, sc.target_radius_m))
     s["step_s"] = step_s
     s["wall_s"] = {"stepping": run.wall_s, "initialisation": run.init_wall_s, "run": t_sim}
     t1 = time.perf_counter()

@@ -17,6 +17,7 @@ class Scenario:
     airspeed_kt: float
     initial_radius_ft: float
     target_radius_ft: float
+    target_radius_m: float
     start_s: float
     duration_s: float
     compensator: str
@@ -44,6 +45,7 @@ def scenarios(system: SspSystem) -> dict[str, Scenario]:
             airspeed_kt=veh.get("trim.airspeed", 0.0) * KT_PER_MPS,
             initial_radius_ft=act.get("profile.initialRadius", 0.0) * FT_PER_M,
             target_radius_ft=act.get("profile.targetRadius", 0.0) * FT_PER_M,
+            target_radius_m=act.get("profile.targetRadius", 0.0),
             start_s=act.get("profile.startTime", 0.0),
             duration_s=act.get("profile.duration", 0.0),
             compensator=COMPENSATORS.get(fcs.get("heave.compensator", 2), "?"),

@@ -120,11 +120,12 @@ def table_lines(s: dict) -> list[str]:
     if "trim_end" in s:
         keys = list(s["trim_start"])
         out.append(
-            f"  {'trim':<14}" + "".join(f"{k:>14}" for k in ("start R", "end R", "closed loop end"))
+            f"  {'trim':<14}"
+            + "".join(f"{k:>16}" for k in ("trim start R", "trim end R", "closed-loop end"))
         )
         for k in keys:
             out.append(
-                f"  {k:<14}{s['trim_start'][k]:>14.2f}{s['trim_end'].get(k, float('nan')):>14.2f}"
-                f"{s['closed_loop_end'].get(k, float('nan')):>14.2f}"
+                f"  {k:<14}{s['trim_start'][k]:>16.2f}{s['trim_end'].get(k, float('nan')):>16.2f}"
+                f"{s['closed_loop_end'].get(k, float('nan')):>16.2f}"
             )
     return out
