@@ -110,6 +110,14 @@ def _cmd_run(a) -> int:
     return 0
 
 
+def _cmd_eigen(a) -> int:
+    from spanmorph_runner import eigen
+
+    for v in a.airspeed_kt:
+        print(f"wrote {eigen.sweep(a.cli, a.out / 'eigen', v)}")
+    return 0
+
+
 def _cmd_report(a) -> int:
     from spanmorph_runner import report
 
@@ -143,12 +151,16 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--no-figures", action="store_true")
     r.add_argument("--progress", action="store_true", help="progress bar even when not a terminal")
     r.set_defaults(func=_cmd_run)
+    e = sub.add_parser("eigen", help="open-loop eigenvalues vs R_span -> results/eigen/")
+    e.add_argument("--cli", type=Path, default=ROOT / "target" / "release" / "spanmorph")
+    e.add_argument("--airspeed-kt", type=float, nargs="+", default=[40.0, 0.0])
+    e.set_defaults(func=_cmd_eigen)
     rep = sub.add_parser("report", help="write docs/results.md from results/")
     rep.add_argument("--doc", type=Path, default=ROOT / "docs" / "results.md")
     rep.set_defaults(func=_cmd_report)
     a = p.parse_args(argv)
     try:
         return a.func(a)
-    except (SspError, cosim.RunError) as e:
+    except (SspError, cosim.RunError, RuntimeError, OSError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 1

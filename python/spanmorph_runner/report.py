@@ -19,6 +19,38 @@ PRIMARY = ["cruise40-retract", "cruise40-extend", "hover-retract-pi", "hover-ret
 RUN_FIGURES = ["radius_thrust_torque", "controls", "attitudes", "flapping", "ground_speeds", "rpm"]
 
 
+CALIBRATION = {
+    "theta0_deg": 15.6,
+    "theta1s_deg": -3.38,
+    "theta1c_deg": 1.74,
+    "theta0TR_deg": 13.80,
+    "phi_deg": -1.12,
+    "theta_deg": 2.35,
+    "P_induced_hp": 853.9,
+    "P_profile_hp": 340.7,
+    "P_total_hp": 1194.6,
+}
+
+NOTES = [
+    "Notes on the disagreements:",
+    "",
+    "- *Extension collective, first down then up*: the study attributes the late rise to the",
+    "  washed-out extended tips reaching negative angle of attack. In this model the collective",
+    "  falls to its end value without the later rise (the trimmed value at 31.5 ft is below the",
+    "  26.8 ft one); the end-radius trim of the vehicle alone shows the same, so it is the vehicle's",
+    "  aerodynamics at the extended span (tip twist and chord of the sliding section, Mach",
+    "  tables), not the controller or the wiring. Not tuned.",
+    "- *Heading within 1 deg*: the heading moves during the morph, while the main-rotor torque",
+    "  changes, and does **not** return afterwards: at 180 s the offset is still -0.82 deg",
+    "  (40 kt retraction, 60 s), +1.39 deg (40 kt extension) and -1.45 deg (hover retraction).",
+    "  The controller holds heading through the integral of the yaw-rate error, which is not the",
+    "  heading error once the attitudes have changed (psi_dot = (q sin phi + r cos phi) / cos",
+    "  theta), and it has no torque feed-forward on R_span. A controller matter (reported with",
+    "  the reproducer `python -m spanmorph_runner run cruise40-extend`), not tuned here.",
+    "",
+]
+
+
 def _load(results: Path) -> dict[str, dict]:
     out = {}
     for p in sorted(results.glob("*/summary.json")):
@@ -131,6 +163,24 @@ def write_report(results: Path, doc: Path, ssp: Path) -> Path:
         figures.altitude_overlay(fig_dir / file, curves, title)
         lines += [f"![{title}](results/{file})", ""]
 
+    eig = sorted((results / "eigen").glob("open_loop_eigenvalues_*.png"))
+    if eig:
+        lines += [
+            "## Eigenvalues vs R_span",
+            "",
+            "Open loop: the vehicle trimmed and linearised by `spanmorph linearize` at 22.8, 24.0,",
+            "25.4, 26.8, 28.4, 30.0 and 31.5 ft (eigenvalues of the full A matrix).",
+            "",
+        ]
+        for p in eig:
+            shutil.copyfile(p, fig_dir / p.name)
+            lines += [f"![{p.stem}](results/{p.name})", ""]
+    lines += [
+        "Closed loop vs R_span: not computed by the runner (see the controller's",
+        "documentation, `docs/controller.md`, for the inversion model's closed-loop poles).",
+        "",
+    ]
+
     # Expectations.
     lines += [
         "## What the physics shows against `scenarios.md`",
@@ -230,16 +280,26 @@ def write_report(results: Path, doc: Path, ssp: Path) -> Path:
                 f"PI {a['max_altitude_loss_ft']:.2f} ft, PII {b['max_altitude_loss_ft']:.2f} ft",
             )
     for kind in ("retract", "extend"):
-        for comp in ("pi", "pii"):
-            names = [f"cruise40-{kind}-{d}s-{comp}" for d in (30, 60, 90)]
-            if all(n in runs for n in names):
-                losses = [runs[n]["max_altitude_loss_ft"] for n in names]
-                _check(
-                    checks,
-                    f"{kind} ({comp.upper()}): loss shrinks as the morph gets slower",
-                    losses[0] > losses[1] > losses[2],
-                    "30/60/90 s: " + " / ".join(f"{x:.2f}" for x in losses) + " ft",
-                )
+        names = [f"cruise40-{kind}-{d}s-pii" for d in (30, 60, 90)]
+        if all(n in runs for n in names):
+            losses = [runs[n]["max_altitude_loss_ft"] for n in names]
+            _check(
+                checks,
+                f"{kind} (PII): transient loss shrinks as the morph gets slower",
+                losses[0] > losses[1] > losses[2],
+                "30/60/90 s: " + " / ".join(f"{x:.2f}" for x in losses) + " ft",
+            )
+        names = [f"cruise40-{kind}-{d}s-pi" for d in (30, 60, 90)]
+        if all(n in runs for n in names):
+            err = [runs[n]["final_altitude_error_ft"] for n in names]
+            _check(
+                checks,
+                f"{kind} (PI): a steady altitude error remains after the morph "
+                "(over 5 ft, any rate)",
+                all(abs(e) > 5.0 for e in err),
+                "30/60/90 s final error: " + " / ".join(f"{x:+.2f}" for x in err) + " ft "
+                "(with PI the largest loss is this steady error, so it does not depend on rate)",
+            )
     for name, s in runs.items():
         g = s["worst_ground_speed_error_kt"]
         ok = g["longitudinal"] < 1.0 and g["lateral"] < 1.0 and s["worst_heading_error_deg"] < 1.0
@@ -250,7 +310,22 @@ def write_report(results: Path, doc: Path, ssp: Path) -> Path:
             f"{g['longitudinal']:.3f} / {g['lateral']:.3f} kt, "
             f"{s['worst_heading_error_deg']:.3f} deg",
         )
-    lines += checks + [""]
+    lines += checks + [""] + NOTES
+    if ret:
+        lines += [
+            "",
+            "## Calibration point (40 kt, 18,300 lb, 26.8 ft)",
+            "",
+            "The vehicle FMU's own trim at the start of `cruise40-retract` against the study's",
+            "model trim (scenarios.md); no factor is tuned to these numbers.",
+            "",
+            "| quantity | study | this model | difference |",
+            "|---|---|---|---|",
+        ]
+        for key, paper in CALIBRATION.items():
+            ours = ret["trim_start"][key]
+            lines.append(f"| {key} | {paper:.2f} | {ours:.2f} | {ours - paper:+.2f} |")
+        lines.append("")
 
     # Per scenario: trim tables and figures.
     lines += ["## Per scenario", ""]
