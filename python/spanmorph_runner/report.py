@@ -31,6 +31,14 @@ CALIBRATION = {
     "P_total_hp": 1194.6,
 }
 
+# docs/controller.md, "Closed loop with the nonlinear vehicle": largest altitude change, m, time, s.
+DIRECT = {
+    "cruise40-retract-60s-pi": (8.48, 100.0),
+    "cruise40-retract-60s-pii": (2.56, 84.0),
+    "cruise40-extend-60s-pi": (7.04, 118.0),
+    "cruise40-extend-60s-pii": (1.88, 79.0),
+}
+
 NOTES = [
     "Notes on the disagreements:",
     "",
@@ -176,10 +184,32 @@ def write_report(results: Path, doc: Path, ssp: Path) -> Path:
             shutil.copyfile(p, fig_dir / p.name)
             lines += [f"![{p.stem}](results/{p.name})", ""]
     lines += [
-        "Closed loop vs R_span: not computed by the runner (see the controller's",
-        "documentation, `docs/controller.md`, for the inversion model's closed-loop poles).",
+        "Closed loop vs R_span: not computed by the runner; the controller's `closed_loop`",
+        "example closes the nominal-model controller around plants linearised at 22.8 to",
+        '31.5 ft (`docs/controller.md`, "Default models and the closed loop on the',
+        'vehicle"): the slow closed-loop poles stay near -0.1 1/s at every radius.',
         "",
     ]
+    have = [k for k in DIRECT if k in runs]
+    if have:
+        lines += [
+            "## Cross-check: co-simulation against the direct closed loop",
+            "",
+            "`docs/controller.md` flies the same morphs with the vehicle library and the",
+            "controller library in one Rust loop (no FMI, vehicle RK4 at 3.3 ms instead of",
+            "the FMU's 7.5 ms). Largest altitude loss, ft (m converted) and its time:",
+            "",
+            "| scenario | direct loop | co-simulation (this report) |",
+            "|---|---|---|",
+        ]
+        for k in have:
+            m, t = DIRECT[k]
+            s = runs[k]
+            lines.append(
+                f"| {k} | {m / 0.3048:.2f} at {t:.0f} s | "
+                f"{s['max_altitude_loss_ft']:.2f} at {s['max_altitude_loss_time_s']:.0f} s |"
+            )
+        lines.append("")
 
     # Expectations.
     lines += [
