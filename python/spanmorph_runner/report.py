@@ -44,8 +44,9 @@ NOTES = [
     "",
     "- *Extension collective, first down then up*: the study attributes the late rise to the",
     "  washed-out extended tips reaching negative angle of attack. In this model the collective",
-    "  falls to its end value without the later rise (the trimmed value at 31.5 ft is below the",
-    "  26.8 ft one); the end-radius trim of the vehicle alone shows the same, so it is the",
+    "  falls during the morph and rises only a few hundredths of a degree near its end, then",
+    "  settles below the start (the trimmed value at 31.5 ft is below the 26.8 ft one); the",
+    "  end-radius trim of the vehicle alone shows the same, so it is the",
     "  vehicle's aerodynamics at the extended span (tip twist and chord of the sliding section,",
     "  Mach tables), not the controller or the wiring. Not tuned.",
     "- *Heading within 1 deg*: the heading moves during the morph, while the main-rotor torque",
@@ -267,12 +268,17 @@ def write_report(results: Path, doc: Path, ssp: Path) -> Path:
         d = _series(results, "cruise40-extend", ["vehicle.rotor.theta0"])
         th0 = d["vehicle.rotor.theta0"] * DEG_PER_RAD
         i_min = int(np.argmin(th0))
+        i_reb = i_min + int(np.argmax(th0[i_min:]))
+        rebound = th0[i_reb] - th0[i_min]
+        # 0.1 deg: a rise a reader can see on the paper's collective plot, well above the
+        # 0.01 deg settling ripple of the closed loop.
         _check(
             checks,
-            "extension: collective first down, then up again",
-            bool(th0[i_min] < th0[0] - 0.05 and th0[-1] > th0[i_min] + 0.05),
+            "extension: collective first down, then up again (rise over 0.1 deg)",
+            bool(th0[i_min] < th0[0] - 0.1 and rebound > 0.1),
             f"theta0 {th0[0]:.2f} -> min {th0[i_min]:.2f} at {d['time'][i_min]:.0f} s "
-            f"-> {th0[-1]:.2f} deg",
+            f"-> {th0[i_reb]:.2f} at {d['time'][i_reb]:.0f} s (rise {rebound:.3f}) "
+            f"-> end {th0[-1]:.2f} deg",
         )
     if ret and ext:
         dr, de = _delta(ret, "P_total_hp"), _delta(ext, "P_total_hp")
