@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The main job: set up, pack the FMUs, run the span-morphing scenario and print its result.
-# For now the scenario is the actuator alone (the demo SSP's 60 s retraction, in fmpy).
+# The main job: set up, pack the FMUs and the closed-loop SSP, fly the 40 kt retraction
+# (26.8 -> 22.8 ft over 60 s, PII heave) and print its summary and where the figures are.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -8,6 +8,7 @@ cd "$ROOT"
 
 bash scripts/setup.sh
 cargo run --release --bin pack
-PYTHONPATH="$ROOT/python/tests${PYTHONPATH:+:$PYTHONPATH}" \
-    .venv/bin/python python/actuator_demo.py --ssp dist/SpanActuatorDemo.ssp --set retract60 \
-    --csv results/actuator_retract60.csv
+PYTHONPATH="$ROOT/python${PYTHONPATH:+:$PYTHONPATH}" \
+    .venv/bin/python -m spanmorph_runner --ssp dist/SpanMorphClosedLoop.ssp --out results \
+    run cruise40-retract
+echo "figures: $ROOT/results/cruise40-retract/*.png (CSV: signals.csv, summary: summary.json)"
