@@ -159,6 +159,7 @@ def main(argv: list[str] | None = None) -> int:
     rep.add_argument("--doc", type=Path, default=ROOT / "docs" / "results.md")
     rep.set_defaults(func=_cmd_report)
     a = p.parse_args(argv)
+    a.ssp, a.out = a.ssp.resolve(), a.out.resolve()  # fmpy needs absolute resource URIs
     try:
         return a.func(a)
     except (SspError, cosim.RunError, RuntimeError, OSError) as e:

@@ -64,7 +64,7 @@ class _Component:
     def __init__(self, name: str, fmu_path: Path, unzip_root: Path):
         self.name = name
         self.md = read_model_description(str(fmu_path))
-        unzip = unzip_root / f"{fmu_path.stem}_{name}"
+        unzip = unzip_root.resolve() / f"{fmu_path.stem}_{name}"
         if not (unzip / "modelDescription.xml").exists():
             extract(str(fmu_path), str(unzip))
         self.fmu = FMU2Slave(

@@ -130,3 +130,31 @@ def test_summary_json_and_printed_table(short_run) -> None:
     assert s["trim_end"]["theta0_deg"] > s["trim_start"]["theta0_deg"]
     assert "max altitude loss" in proc.stdout and "cruise40-retract" in proc.stdout
     assert "[" in proc.stderr and "100.0 %" in proc.stderr  # the progress bar ran to the end
+
+
+def test_relative_out_folder(ssp: Path, tmp_path: Path) -> None:
+    # fmpy builds file URIs for the resources: a relative results folder must still work.
+    env = dict(os.environ, PYTHONPATH=str(PYTHON_DIR), MPLBACKEND="Agg")
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "spanmorph_runner",
+            "--ssp",
+            str(ssp),
+            "--out",
+            "rel",
+            "run",
+            "cruise40-extend",
+            "--stop",
+            "0.5",
+            "--no-figures",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=env,
+        cwd=tmp_path,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert (tmp_path / "rel" / "cruise40-extend" / "signals.csv").is_file()
