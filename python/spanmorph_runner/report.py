@@ -50,11 +50,11 @@ NOTES = [
     "  vehicle's aerodynamics at the extended span (tip twist and chord of the sliding section,",
     "  Mach tables), not the controller or the wiring. Not tuned.",
     "- *Heading within 1 deg*: the heading moves during the morph, while the main-rotor torque",
-    "  changes, and does **not** return afterwards: at 180 s the offset is still -0.82 deg",
-    "  (40 kt retraction, 60 s), +1.39 deg (40 kt extension) and -1.45 deg (hover retraction).",
-    "  A likely cause: the controller holds heading through the integral of the yaw-rate error,",
-    "  which is not the heading error once the attitudes have changed (psi_dot = (q sin phi +",
-    "  r cos phi) / cos theta); it has no torque feed-forward on R_span either. A controller",
+    "  changes, and does **not** return afterwards (heading offset at 180 s, per scenario, in",
+    "  the table below). A likely cause: the controller holds heading through the integral of",
+    "  the yaw-rate error, which is not the heading error once the attitudes have changed",
+    "  (psi_dot = (q sin phi + r cos phi) / cos theta); it has no torque feed-forward on R_span",
+    "  either. A controller",
     "  matter (reproducer: `python -m spanmorph_runner run cruise40-extend`), not tuned here.",
     "",
 ]
@@ -198,7 +198,10 @@ def write_report(results: Path, doc: Path, ssp: Path) -> Path:
             "",
             "`docs/controller.md` flies the same morphs with the vehicle library and the",
             "controller library in one Rust loop (no FMI, vehicle RK4 at 3.3 ms instead of",
-            "the FMU's 7.5 ms). Largest altitude loss, ft (m converted) and its time:",
+            "the FMU's 7.5 ms). Largest altitude loss, ft (m converted) and its time. The direct",
+            "numbers are those recorded in docs/controller.md; the vehicle's rotor model changed",
+            "on main after some of them were taken (merge of the rotor branch), so part of any",
+            "difference is that change, not the co-simulation.",
             "",
             "| scenario | direct loop | co-simulation (this report) |",
             "|---|---|---|",
@@ -347,6 +350,16 @@ def write_report(results: Path, doc: Path, ssp: Path) -> Path:
             f"{s['worst_heading_error_deg']:.3f} deg",
         )
     lines += checks + [""] + NOTES
+    lines += [
+        "| scenario | worst heading error, deg | heading offset at the end, deg |",
+        "|---|---|---|",
+    ]
+    for name, s in runs.items():
+        lines.append(
+            f"| {name} | {s['worst_heading_error_deg']:.3f} | "
+            f"{s.get('final_heading_error_deg', float('nan')):+.3f} |"
+        )
+    lines.append("")
     if ret:
         lines += [
             "",

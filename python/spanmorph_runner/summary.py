@@ -76,6 +76,7 @@ def summarise(run: RunResult, sc: Scenario) -> dict:
             "vertical_ft_per_min": float(np.abs(vz - vz[0]).max() * FT_PER_M * 60.0),
         },
         "worst_heading_error_deg": float(dpsi.max() * DEG_PER_RAD),
+        "final_heading_error_deg": float(np.angle(np.exp(1j * (psi[-1] - psi[0]))) * DEG_PER_RAD),
         "rpm_excursion": {
             "max_rpm": float(domega.max() * RPM_PER_RADPS),
             "min_rpm": float(domega.min() * RPM_PER_RADPS),
