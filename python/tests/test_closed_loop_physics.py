@@ -125,7 +125,7 @@ def test_ground_speeds_within_1_kt(runs) -> None:
 @long_only
 @pytest.mark.xfail(
     strict=True,
-    reason="the controller leaves a steady heading offset of up to 1.5 deg after extension and "
+    reason="the controller leaves a steady heading offset above 1 deg after extension and "
     "hover retraction (docs/results.md); kept failing until the controller holds heading",
 )
 def test_heading_within_1_deg(runs) -> None:
