@@ -16,6 +16,7 @@
 //!   `betad = sum (-1)^k beta_k / 4`; beta1c > 0 is the disk tilted forward (low at the nose,
 //!   psi = 180 deg), beta1s > 0 tilted to the left (low on the retreating side).
 
+use std::cell::RefCell;
 use std::f64::consts::{FRAC_PI_2, TAU};
 
 use super::blade::{BladeElements, BladeGeometry};
@@ -115,6 +116,18 @@ pub struct MainRotor {
     inflow: PittPeters,
     sin_tilt: f64,
     cos_tilt: f64,
+    /// Element layout and mass properties at the last radius evaluated: both depend only on the
+    /// radius once the rotor is built, and the radius is constant over most of a flight, so they
+    /// are computed again only when it changes (the layout is ~1/6 of an evaluation).
+    radius_cache: RefCell<Option<RadiusCache>>,
+}
+
+/// What `MainRotor::prepare` derives from the radius alone.
+#[derive(Debug, Clone, Copy)]
+struct RadiusCache {
+    radius_m: f64,
+    elements: BladeElements,
+    props: BladeProperties,
 }
 
 impl MainRotor {
@@ -182,6 +195,7 @@ impl MainRotor {
             inflow: PittPeters,
             sin_tilt,
             cos_tilt,
+            radius_cache: RefCell::new(None),
         }
     }
 
@@ -295,9 +309,16 @@ impl MainRotor {
             - self.config.delta3_tan * beta
     }
 
-    /// Per-instant quantities shared by `evaluate` and the disk sampler.
-    pub(crate) fn prepare(&self, u: &RotorInputs) -> Prepared {
-        let (radius_m, radius_clamped) = self.blade.clamp_radius(u.radius_m);
+    /// Element layout and blade mass properties at `radius_m` (already clamped), from the cache
+    /// when the radius is the last one evaluated (bit-identical: the same function of the same
+    /// inputs, the configuration being fixed at construction).
+    fn radius_dependent(&self, radius_m: f64) -> (BladeElements, BladeProperties) {
+        let mut cache = self.radius_cache.borrow_mut();
+        if let Some(c) = cache.as_ref() {
+            if c.radius_m.to_bits() == radius_m.to_bits() {
+                return (c.elements, c.props);
+            }
+        }
         let elements = BladeElements::layout(
             self.config.elements_per_blade,
             self.hinge_m(),
@@ -307,6 +328,18 @@ impl MainRotor {
             &self.blade,
         );
         let props = self.blade_properties(radius_m);
+        *cache = Some(RadiusCache {
+            radius_m,
+            elements,
+            props,
+        });
+        (elements, props)
+    }
+
+    /// Per-instant quantities shared by `evaluate` and the disk sampler.
+    pub(crate) fn prepare(&self, u: &RotorInputs) -> Prepared {
+        let (radius_m, radius_clamped) = self.blade.clamp_radius(u.radius_m);
+        let (elements, props) = self.radius_dependent(radius_m);
         let mass = BladeMass {
             mass_kg: props.mass_kg,
             s_kg_m: props.first_moment_kg_m,
