@@ -14,6 +14,11 @@ use uh60::vehicle::{Vehicle, VehicleConfig};
 
 const GOAL: f64 = 0.20;
 
+/// (row state, column state, J-GenHel value, 1/s).
+type RateTerm = (&'static str, &'static str, f64);
+/// (state, control input index lat/lon/coll/ped, J-GenHel value, rad/s^2 per %).
+type PowerTerm = (&'static str, usize, f64);
+
 fn within(what: &str, model: f64, jgenhel: f64) {
     assert!(
         (model - jgenhel).abs() <= GOAL * jgenhel.abs(),
@@ -24,8 +29,7 @@ fn within(what: &str, model: f64, jgenhel: f64) {
 #[test]
 fn dominant_terms_that_agree_with_jgenhel() {
     let v: Vehicle<MainRotor> = Vehicle::new(&VehicleConfig::genhel_16000()).expect("vehicle data");
-    // (kt, [(row, col, J-GenHel 1/s)], [(state, input index, J-GenHel rad/s^2 per %)])
-    let cases: [(f64, &[(&str, &str, f64)], &[(&str, usize, f64)]); 2] = [
+    let cases: [(f64, &[RateTerm], &[PowerTerm]); 2] = [
         (
             0.0,
             &[("p", "p", -6.00)],
