@@ -554,7 +554,95 @@ section at the end is kept in `crates/cli/src/validate.rs`. Tests: \
 `crates/uh60/tests/validation_*.rs`. Model-to-model numbers from J-GenHel (U. Saetti, J. Horn; MIT \
 licence); GENHEL numbers from NASA TM-85890 Table 4.\n\n";
 
-const ANALYSIS: &str = "## Analysis\n\nTo be written.\n";
+/// The analysis of the numbers above, kept with the code that produces them.
+const ANALYSIS: &str = r#"## Analysis (hand-written; numbers from the run above, 2026-12-12)
+
+### 1. GENHEL Table 4: the stick conversion and the collective offset
+
+The conversion of TM-85890's stick inches was checked before reading the collective difference as
+physics:
+- Collective from the bottom at 10 %/in is the only reading that stays inside 0-100 % (from the
+  centre, 5.72 in at 1 kt would be 107 %).
+- Travel: TM-85890's own rigging gain C6 = 0.02792 rad/in = 1.600 deg/in; the model's mixer
+  (J-GenHel's) gives 0.15636 deg/% = 1.564 deg/in with 10 in of travel. The gains agree to 2 %, so
+  the 10 in travel is consistent; a wrong travel would show as a gain mismatch, not an offset.
+- Signs: the longitudinal column with TM's sign (+ aft) puts the stick forward with speed as the
+  model does (the other sign would put it aft); lateral and pedal agree within 0.7 % and 1.4 % at
+  1 kt with the readings used.
+- Decisive test, in blade-pitch degrees (table above, no stick conversion on the model's side):
+  at 1 kt the model trims 16,359 lbf of thrust at theta0 = 16.0 deg (root, twist zero); GENHEL's
+  5.719 in is 19.05 deg through J-GenHel's map and 22.25 deg through TM-85890's C5 + C6 x in. The
+  offset is 3.0 deg (J-GenHel rigging) to 6.2 deg (TM rigging) of blade pitch, the same 19 % at
+  0.156 deg/%. The difference is in the rotor's pitch for a given thrust, not in the conversion.
+  The mapping was kept; no factor was applied.
+
+Independent check (hover, closed form): theta_0.75 = 6 C_T / (sigma a) + 1.5 kappa sqrt(C_T / 2)
+with C_T = 0.00579 (16,359 lbf, Omega R = 221 m/s), sigma = 0.082, the SC1095 table's slope at
+M 0.48 (a = 7.0 /rad, zero-lift angle -0.4 deg) and kappa = 1.15 gives 8.4 deg at 0.75 R
+(x_seg 0.70, twist -8.85 deg): 17.2 deg at the root. The model (16.0 deg) is 1.2 deg below this
+estimate; GENHEL via J-GenHel's map (19.05 deg) is 1.9 deg above it (TM-85890's rigging, 6 deg
+above, looks referenced to another zero than the twist zero). Likely causes on the model's side,
+not confirmed: (a) the model uses the SC1094R8 tables between 0.47 and 0.85 R (c_l 0.093 higher
+than SC1095 at the same angle at M 0.5, about 0.8 deg of zero-lift shift over that band), where
+GenHel / J-GenHel use SC1095 on every segment; (b) the hover inflow: the model's induced power at
+1 kt (1164 hp) equals ideal momentum theory for 16,400 lb (kappa = 1.0), so the inflow, and with
+it 1.5 lambda, is lower than a kappa of 1.1-1.15 would give (about 0.7 deg). Reproducer:
+`spanmorph --config genhel16400 trim --airspeed-kt 1 --altitude-ft 0 --radius-ft 26.83`.
+
+Longitudinal stick (-5 to -14 %): about 3 % of it follows from the collective offset through the
+mixer's collective-to-theta1s coupling (-0.0452 deg/%: 19 % less collective raises theta1s by
+0.87 deg, which 2.9 % of forward stick cancels); the rest grows with speed, with theta1s
+(-13.2 deg at 160 kt, 16,400 lb) and the stabilator / fuselage pitching moments as the candidates.
+Pitch attitude fails only at 40-60 kt (-2.1 to -2.6 deg), where the main-rotor wake on the
+stabilator (the interference tables) changes fastest. Lateral stick fails only at 140 kt (+6.6 %).
+
+### 2. J-GenHel at 80 kt
+
+The trim states agree closely: pitch attitude within 0.04 deg, u and w within 0.13 ft/s,
+lambda0 identical to 4 digits, lambda1c within 0.0004; coning 0.39 deg and beta1c 0.27 deg lower
+in the model; v (sideslip) 1.7 ft/s larger (the tail-rotor hub's side of the pylon is unresolved
+in the data, README; J-GenHel also has lead-lag and dynamic twist). In the doublet the on-axis
+roll response agrees to 2 s (peak 8.97 vs 9.44 deg/s, -5 %, 0.09 s later); after that the
+responses part: J-GenHel's pitch rate couples much more strongly (q 5.5 vs 1.4 deg/s at 3 s) and
+it diverges in pitch (-15.8 deg at 8 s) while the model stays within 1.5 deg. The off-axis
+coupling is where the models differ (next section: L_q, M_p, L_r); J-GenHel's Pitt-Peters
+wake-curvature states (X, kc, ks) act exactly on it, the model has no wake curvature.
+
+### 3. Rate derivatives and control power
+
+Within 20 % on the dominant terms: L_p at 0 and 80 kt (-2 %, -5 %), M_q at 80 and 160 kt (-7 %,
++2 %), M_dlon at 0, 80, 160 kt (+10, -5, -6 %), L_dlat at 0 kt (-17 %). Not within 20 %: M_q in
+hover (27 % larger damping), L_p at 160 kt (34 % smaller), L_dlat at 80 kt (-20.4 %, at the edge)
+and 160 kt (-47 %), and every yaw term: N_r 52-57 % smaller and N_dped 33-54 % smaller at all
+three speeds. The yaw terms being low by a similar ratio points at the tail rotor's thrust
+derivatives (dT/dtheta and dT/dv: J-GenHel has its own tail-rotor model with a dynamic inflow
+state, fin q ratio and sidewash on the tail rotor) rather than the main rotor. The off-axis terms
+(L_q, L_r, M_p, M_r) differ in sign or by factors: J-GenHel's L_r (-4.9 at 80 kt, -10.5 at
+160 kt) and L_q (-2.6, -8.6) are large where the model's are small; wake curvature (absent in the
+model) and lead-lag are the usual sources of L_q / M_p, and L_r follows the tail rotor's yaw
+derivative through its height above the c.g. At 160 kt the zero-bank trim did not converge
+(MaxIterations; from a 150 kt start the residual stalls at 4e-3 m/s^2 against 1e-3), so that row is at zero sideslip (phi -4.4 deg);
+the difference from J-GenHel's zero-bank condition is part of the 160 kt column.
+
+### 4. Calibration point and morphing
+
+Calibration point: theta0 -0.60 deg, theta1s +1.43 deg, theta1c +0.51 deg, theta0TR +1.10 deg,
+attitudes within 0.5 deg; induced power 8 % low, profile 23 % high, total 4 % high. The paper's
+numbers come from its own model, whose inflow and airfoil details are not available; the split
+depends on those (Pitt-Peters without tip loss here, GenHel's SC1095 / SC1094R8 drag with 0.002
+added). Morphing: every direction scenarios.md lists holds (asserted in
+`tests/validation_morphing.rs`): retraction to 22.8 ft raises collective (+3.05 deg), coning
+(+1.1 deg), tail-rotor collective (+0.85 deg), torque (+12 %), induced power (+37 %) and total
+(+12 %), and lowers profile power (-30 %); extension to 31.5 ft lowers induced power (-29 %) and
+coning (-1.2 deg), raises profile power strongly (+194 %) and the total by 48 % (retraction: 12 %);
+the collective falls to a minimum of 14.34 deg near 30.3 ft and rises after it.
+
+### Not done here
+
+PNG overlays (no plotting environment on main: the doublet overlay is
+`docs/validation_doublet_80kt.csv`); the convergence study (elements per blade, azimuth step);
+the known-answer rotor and airframe tests are in the other `crates/uh60/tests/` files.
+"#;
 
 /// Runs every section, prints the report and optionally writes it.
 pub fn run(out: &mut impl Write, write_report: Option<&Path>) -> Result<(), CliError> {
