@@ -3,6 +3,7 @@
 //! `--paper-units` is given. Errors print one line and exit with status 1.
 
 mod condition;
+mod robustness;
 mod table;
 mod validate;
 mod vehicle_model;
@@ -39,6 +40,8 @@ pub enum CliError {
     Csv(#[from] csv::Error),
     #[error(transparent)]
     Json(#[from] serde_json::Error),
+    #[error(transparent)]
+    Fcs(#[from] fcs::FcsError),
     #[error("trim did not converge: {0}")]
     NotConverged(String),
 }
@@ -110,6 +113,8 @@ enum Command {
         #[arg(long)]
         paper_units: bool,
     },
+    /// Closed-loop poles with the one nominal inversion model around the vehicle at each radius.
+    Robustness(robustness::RobustnessArgs),
     /// Run the validation against GENHEL, J-GenHel and the paper; print the markdown report.
     Validate {
         /// Also write the report to this file (and the doublet overlay CSV beside it).
@@ -245,6 +250,10 @@ fn run(cli: Cli) -> Result<(), CliError> {
                     rows.len()
                 )));
             }
+        }
+        Command::Robustness(args) => {
+            let model = vehicle_model::build(cli.config)?;
+            robustness::run(&args, model.as_ref(), &mut stdout)?;
         }
         Command::Validate { write_report } => {
             validate::run(&mut stdout, write_report.as_deref())?;
