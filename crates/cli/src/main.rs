@@ -3,7 +3,9 @@
 //! `--paper-units` is given. Errors print one line and exit with status 1.
 
 mod condition;
+mod robustness;
 mod table;
+mod validate;
 mod vehicle_model;
 
 use std::fs::File;
@@ -38,6 +40,8 @@ pub enum CliError {
     Csv(#[from] csv::Error),
     #[error(transparent)]
     Json(#[from] serde_json::Error),
+    #[error(transparent)]
+    Fcs(#[from] fcs::FcsError),
     #[error("trim did not converge: {0}")]
     NotConverged(String),
 }
@@ -108,6 +112,14 @@ enum Command {
         /// Files in the paper's units instead of SI.
         #[arg(long)]
         paper_units: bool,
+    },
+    /// Closed-loop poles with the one nominal inversion model around the vehicle at each radius.
+    Robustness(robustness::RobustnessArgs),
+    /// Run the validation against GENHEL, J-GenHel and the paper; print the markdown report.
+    Validate {
+        /// Also write the report to this file (and the doublet overlay CSV beside it).
+        #[arg(long)]
+        write_report: Option<PathBuf>,
     },
 }
 
@@ -238,6 +250,13 @@ fn run(cli: Cli) -> Result<(), CliError> {
                     rows.len()
                 )));
             }
+        }
+        Command::Robustness(args) => {
+            let model = vehicle_model::build(cli.config)?;
+            robustness::run(&args, model.as_ref(), &mut stdout)?;
+        }
+        Command::Validate { write_report } => {
+            validate::run(&mut stdout, write_report.as_deref())?;
         }
     }
     Ok(())
