@@ -561,10 +561,14 @@ impl<R: RotorModel> Vehicle<R> {
         if !radius_m.is_finite() {
             return (self.layout.baseline_radius_m, 0.0, true);
         }
+        // A radius within round-off of a limit (22.8 ft converted to metres by a master or a data
+        // file differs from this library's conversion in the last bit) is that limit, not a
+        // clamp worth a warning.
+        const ROUND_OFF_M: f64 = 1e-9;
         if radius_m < lo {
-            (lo, radius_dot_m_per_s.max(0.0), true)
+            (lo, radius_dot_m_per_s.max(0.0), radius_m < lo - ROUND_OFF_M)
         } else if radius_m > hi {
-            (hi, radius_dot_m_per_s.min(0.0), true)
+            (hi, radius_dot_m_per_s.min(0.0), radius_m > hi + ROUND_OFF_M)
         } else {
             (radius_m, radius_dot_m_per_s, false)
         }
