@@ -72,8 +72,10 @@ fn invalid(file: &'static str, reason: impl Into<String>) -> DataError {
 #[inline]
 fn grid_position(x: f64, x_min: f64, inv_step: f64, n: usize) -> (usize, f64) {
     let s = ((x - x_min) * inv_step).clamp(0.0, (n - 1) as f64);
-    // s is finite and in [0, n-1]; the last cell is used for s = n-1.
-    let i = (s as usize).min(n - 2);
+    // s is in [0, n-1] (NaN gives 0 either way); the last cell is used for s = n-1. Through i64:
+    // the saturating f64 -> usize cast costs several times the single conversion to i64, and
+    // this runs a few times per blade element.
+    let i = ((s as i64) as usize).min(n - 2);
     (i, s - i as f64)
 }
 
