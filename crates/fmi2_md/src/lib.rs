@@ -10,6 +10,8 @@
 
 pub mod build;
 pub mod codegen;
+#[cfg(feature = "drift-check")]
+pub mod drift;
 mod error;
 pub mod guid;
 mod model;

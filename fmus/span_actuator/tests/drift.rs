@@ -1,8 +1,6 @@
 //! The compiled table and GUID agree with the modelDescription.xml the packer writes.
 
-use fmi2::{Causality, Initial, Model, VarType, Variability};
-use fmi2_md::xml::model_description_xml;
-use fmi2_md::ModelDescription;
+use fmi2::Model;
 use span_actuator::SpanActuator;
 
 #[test]
@@ -11,66 +9,39 @@ fn compiled_variables_match_the_packed_xml() {
         env!("CARGO_MANIFEST_DIR"),
         "/../../modelDescription/SpanActuator.toml"
     );
-    let md = ModelDescription::from_path(path).unwrap();
-    let xml = model_description_xml(&md).unwrap();
-    let doc = roxmltree::Document::parse(&xml).unwrap();
-    let root = doc.root_element();
-    assert_eq!(root.attribute("guid"), Some(SpanActuator::GUID));
-    let cs = root
-        .children()
-        .find(|n| n.has_tag_name("CoSimulation"))
-        .unwrap();
-    assert_eq!(
-        cs.attribute("modelIdentifier"),
-        Some(SpanActuator::MODEL_IDENTIFIER)
-    );
+    fmi2_md::drift::check_compiled_table(
+        path,
+        SpanActuator::GUID,
+        SpanActuator::MODEL_IDENTIFIER,
+        SpanActuator::VARIABLES,
+    )
+    .unwrap();
+}
 
-    let xml_vars: Vec<_> = doc
-        .descendants()
-        .filter(|n| n.has_tag_name("ScalarVariable"))
-        .collect();
-    assert_eq!(xml_vars.len(), SpanActuator::VARIABLES.len());
-    for (x, v) in xml_vars.iter().zip(SpanActuator::VARIABLES) {
-        assert_eq!(x.attribute("name"), Some(v.name));
-        assert_eq!(
-            x.attribute("valueReference"),
-            Some(v.vr.to_string().as_str())
-        );
-        let ty = match v.ty {
-            VarType::Real => "Real",
-            VarType::Integer => "Integer",
-            VarType::Boolean => "Boolean",
-            VarType::String => "String",
-        };
-        assert_eq!(x.first_element_child().unwrap().tag_name().name(), ty);
-        let causality = match v.causality {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Local => "local",
-            Causality::Independent => "independent",
-        };
-        assert_eq!(x.attribute("causality"), Some(causality), "{}", v.name);
-        let variability = match v.variability {
-            Variability::Constant => "constant",
-            Variability::Fixed => "fixed",
-            Variability::Tunable => "tunable",
-            Variability::Discrete => "discrete",
-            Variability::Continuous => "continuous",
-        };
-        assert_eq!(x.attribute("variability"), Some(variability), "{}", v.name);
-        let initial = match v.initial {
-            Initial::Exact => "exact",
-            Initial::Approx => "approx",
-            Initial::Calculated => "calculated",
-        };
-        // Inputs carry no initial attribute in the XML; the layer treats them as exact.
-        let expected = if v.causality == Causality::Input {
-            None
-        } else {
-            Some(initial)
-        };
-        assert_eq!(x.attribute("initial"), expected, "{}", v.name);
-    }
+#[test]
+fn a_disagreement_is_named() {
+    // The check must be able to fail: a table whose second variable has another value reference,
+    // or a wrong GUID, is refused with the culprit named.
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../modelDescription/SpanActuator.toml"
+    );
+    let mut vars = SpanActuator::VARIABLES.to_vec();
+    vars[1].vr += 100;
+    let err = fmi2_md::drift::check_compiled_table(
+        path,
+        SpanActuator::GUID,
+        SpanActuator::MODEL_IDENTIFIER,
+        &vars,
+    )
+    .unwrap_err();
+    assert!(err.contains(vars[1].name), "{err}");
+    let err = fmi2_md::drift::check_compiled_table(
+        path,
+        "{00000000-0000-0000-0000-000000000000}",
+        SpanActuator::MODEL_IDENTIFIER,
+        SpanActuator::VARIABLES,
+    )
+    .unwrap_err();
+    assert!(err.contains("guid"), "{err}");
 }
