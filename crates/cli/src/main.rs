@@ -3,6 +3,7 @@
 //! `--paper-units` is given. Errors print one line and exit with status 1.
 
 mod condition;
+mod disk;
 mod robustness;
 mod table;
 mod validate;
@@ -115,6 +116,8 @@ enum Command {
     },
     /// Closed-loop poles with the one nominal inversion model around the vehicle at each radius.
     Robustness(robustness::RobustnessArgs),
+    /// Trim, then write the main-rotor disk fields (azimuth x radius) as SI CSV.
+    Disk(disk::DiskArgs),
     /// Run the validation against GENHEL, J-GenHel and the paper; print the markdown report.
     Validate {
         /// Also write the report to this file (and the doublet overlay CSV beside it).
@@ -255,6 +258,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             let model = vehicle_model::build(cli.config)?;
             robustness::run(&args, model.as_ref(), &mut stdout)?;
         }
+        Command::Disk(args) => disk::run(&args, cli.config, &mut stdout)?,
         Command::Validate { write_report } => {
             validate::run(&mut stdout, write_report.as_deref())?;
         }

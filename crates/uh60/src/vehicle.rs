@@ -587,6 +587,47 @@ impl<R: RotorModel> Vehicle<R> {
         self.rotor.polar_inertia_kg_m2(radius_m) + self.config.drivetrain_inertia_kg_m2
     }
 
+    /// The main rotor's inputs at (x, u), as [`Self::derivatives`] builds them (for sampling the
+    /// rotor disk at a trimmed state; `derivatives` keeps its own copy to share the intermediates).
+    #[must_use]
+    pub fn main_rotor_inputs(
+        &self,
+        x: &VehicleState,
+        u: &Controls,
+        env: &Environment,
+        acc: &AccelEstimate,
+    ) -> RotorInputs {
+        let b = &x.body;
+        let air = isa(env.altitude_m - b.down_m, env.temperature_offset_k);
+        let (radius_m, radius_dot_m_per_s, _) = self.clamp_radius(u.radius_m, u.radius_dot_m_per_s);
+        let pitch: PitchControls = self.mixer.pitch(&StickPct {
+            lateral_pct: u.lateral_pct,
+            longitudinal_pct: u.longitudinal_pct,
+            collective_pct: u.collective_pct,
+            pedal_pct: u.pedal_pct,
+        });
+        let omega_b = b.omega_body_rad_per_s();
+        let v_air = b.velocity_body_m_per_s() - b.ned_to_body() * env.wind_ned_m_per_s;
+        let r_hub = self.r_hub_m;
+        RotorInputs {
+            hub_velocity_body_m_per_s: v_air + omega_b.cross(&r_hub),
+            omega_body_rad_per_s: omega_b,
+            omega_dot_body_rad_per_s2: acc.omega_dot_body_rad_per_s2,
+            hub_specific_force_body_m_per_s2: acc.specific_force_body_m_per_s2
+                + acc.omega_dot_body_rad_per_s2.cross(&r_hub)
+                + omega_b.cross(&omega_b.cross(&r_hub)),
+            theta0_rad: pitch.theta0_rad,
+            theta1s_rad: pitch.theta1s_rad,
+            theta1c_rad: pitch.theta1c_rad,
+            omega_rad_per_s: x.engine.omega_rad_per_s,
+            omega_dot_rad_per_s2: acc.rotor_omega_dot_rad_per_s2,
+            radius_m,
+            radius_dot_m_per_s,
+            rho_kg_per_m3: air.density_kg_per_m3,
+            speed_of_sound_m_per_s: air.speed_of_sound_m_per_s,
+        }
+    }
+
     /// Pure: dx/dt and the outputs at (x, u). No interior mutability, no allocation.
     #[must_use]
     pub fn derivatives(
