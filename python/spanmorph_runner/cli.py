@@ -9,7 +9,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
-from spanmorph_runner import cosim, figures, output, summary
+from spanmorph_runner import cosim, disk, figures, output, summary
 from spanmorph_runner.scenarios import scenarios
 from spanmorph_runner.ssp import SspError, read_ssp
 
@@ -66,6 +66,15 @@ def run_one(
     if make_figures:
         t2 = time.perf_counter()
         figures.run_figures(run, out, f"{name} ({sc.airspeed_kt:.0f} kt, {sc.compensator})")
+        try:
+            disk.disk_figure(
+                out,
+                sc.airspeed_kt,
+                (sc.initial_radius_ft, sc.target_radius_ft),
+                f"{name}: rotor disk at trim, {sc.airspeed_kt:.0f} kt",
+            )
+        except disk.DiskError as e:
+            print(f"{name}: no rotor-disk figure: {e}", file=sys.stderr)
         s["wall_s"]["figures"] = time.perf_counter() - t2
     output.write_json(s, out / "summary.json")
     return s

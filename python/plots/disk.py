@@ -1,0 +1,112 @@
+"""Rotor-disk plots (azimuth x radius) from two CSVs written by `spanmorph disk`: the start and
+end radius of a morph. Rows: inflow angle, angle of attack, induced and profile drag per unit
+span; columns: the two radii. Polar plots seen from above with psi measured from the tail
+(psi = 0 at the bottom, the tail), the blade turning anticlockwise, so the advancing side
+(psi = 90 deg) is on the right, as the paper draws the disk. Radius in metres from the hub, so
+the two disks show their true size; one colour scale per field, shared by both radii.
+
+    .venv/bin/python python/plots/disk.py start.csv end.csv --png disk.png \
+        --labels "26.8 ft" "22.8 ft" --title "cruise40, 40 kt"
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+# (CSV column, label, scale to the plotted unit)
+FIELDS = [
+    ("inflow_angle_rad", "inflow angle, deg", 180.0 / math.pi),
+    ("alpha_rad", "angle of attack, deg", 180.0 / math.pi),
+    ("induced_drag_n_per_m", "induced drag, N/m", 1.0),
+    ("profile_drag_n_per_m", "profile drag, N/m", 1.0),
+]
+
+
+def read(path: Path) -> dict[str, np.ndarray]:
+    """Columns as (n_psi, n_r) arrays; the file is azimuth-major."""
+    with path.open(newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        raise ValueError(f"{path}: no rows")
+    n_psi = len({r["psi_rad"] for r in rows})
+    n_r = len(rows) // n_psi
+    if n_psi * n_r != len(rows):
+        raise ValueError(f"{path}: {len(rows)} rows are not an azimuth x radius grid")
+    return {k: np.array([float(r[k]) for r in rows]).reshape(n_psi, n_r) for k in rows[0].keys()}
+
+
+def _closed(a: np.ndarray) -> np.ndarray:
+    """Repeat the first azimuth at 2 pi so the disk has no seam."""
+    return np.vstack([a, a[:1]])
+
+
+def plot(disks: list[dict[str, np.ndarray]], labels: list[str], png: Path, title: str = "") -> Path:
+    fig, axes = plt.subplots(
+        len(FIELDS),
+        len(disks),
+        subplot_kw={"projection": "polar"},
+        figsize=(4.2 * len(disks) + 1.0, 4.0 * len(FIELDS)),
+        squeeze=False,
+    )
+    r_max = max(float(d["r_m"].max()) for d in disks)
+    for row, (key, label, scale) in enumerate(FIELDS):
+        values = [d[key] * scale for d in disks]
+        # Robust shared limits: the reverse-flow and root regions have large angles that would
+        # wash out the rest of the disk; clip at the 1st/99th percentile of both radii.
+        lo = min(float(np.percentile(v, 1)) for v in values)
+        hi = max(float(np.percentile(v, 99)) for v in values)
+        mesh = None
+        for col, (d, v) in enumerate(zip(disks, values, strict=True)):
+            ax = axes[row][col]
+            psi = _closed(d["psi_rad"])
+            mesh = ax.pcolormesh(
+                psi,
+                _closed(d["r_m"]),
+                _closed(v),
+                vmin=lo,
+                vmax=hi,
+                cmap="viridis",
+                shading="gouraud",
+            )
+            ax.set_theta_zero_location("S")  # psi = 0 over the tail
+            ax.set_theta_direction(1)  # anticlockwise seen from above: advancing on the right
+            ax.set_rlim(0.0, r_max)
+            ax.set_yticklabels([])
+            ax.set_xticks(np.radians([0, 90, 180, 270]))
+            ax.set_xticklabels(["0 (tail)", "90", "180", "270"])
+            if row == 0:
+                ax.set_title(labels[col], pad=14)
+        cb = fig.colorbar(mesh, ax=list(axes[row]), shrink=0.85, pad=0.08)
+        cb.set_label(label)
+    if title:
+        fig.suptitle(title)
+    png.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(png, dpi=100)
+    plt.close(fig)
+    return png
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("start", type=Path, help="disk CSV at the start radius")
+    p.add_argument("end", type=Path, help="disk CSV at the end radius")
+    p.add_argument("--png", type=Path, required=True)
+    p.add_argument("--labels", nargs=2, default=["start radius", "end radius"])
+    p.add_argument("--title", default="")
+    a = p.parse_args(argv)
+    plot([read(a.start), read(a.end)], a.labels, a.png, a.title)
+    print(f"wrote {a.png}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
