@@ -16,7 +16,15 @@ from spanmorph_runner.units import DEG_PER_RAD
 
 # Scenarios whose per-run figures are copied beside the report (the others stay in results/).
 PRIMARY = ["cruise40-retract", "cruise40-extend", "hover-retract-pi", "hover-retract-pii"]
-RUN_FIGURES = ["radius_thrust_torque", "controls", "attitudes", "flapping", "ground_speeds", "rpm"]
+RUN_FIGURES = [
+    "radius_thrust_torque",
+    "controls",
+    "attitudes",
+    "flapping",
+    "ground_speeds",
+    "rpm",
+    "rotor_disk",
+]
 
 
 CALIBRATION = {
