@@ -20,7 +20,7 @@
 //! inertial and gravity loads (the contract of `crate::rotor`), so the 6-DOF body is the airframe
 //! alone: `m = m_gross - N_b m_blade(R)` with the airframe inertias (blades excluded, as GenHel).
 
-use crate::atmosphere::isa;
+use crate::atmosphere::{isa, AirState};
 use crate::data::DataError;
 use crate::empennage::{Empennage, EmpennageOutput};
 use crate::engine::{Engine, EngineState};
@@ -600,14 +600,43 @@ impl<R: RotorModel> Vehicle<R> {
         let b = &x.body;
         let air = isa(env.altitude_m - b.down_m, env.temperature_offset_k);
         let (radius_m, radius_dot_m_per_s, _) = self.clamp_radius(u.radius_m, u.radius_dot_m_per_s);
-        let pitch: PitchControls = self.mixer.pitch(&StickPct {
+        let pitch = self.blade_pitch(u);
+        let omega_b = b.omega_body_rad_per_s();
+        let v_air = b.velocity_body_m_per_s() - b.ned_to_body() * env.wind_ned_m_per_s;
+        self.rotor_inputs(
+            x,
+            acc,
+            &pitch,
+            &air,
+            (radius_m, radius_dot_m_per_s),
+            omega_b,
+            v_air,
+        )
+    }
+
+    /// Blade pitch from the sticks, through the mixer.
+    fn blade_pitch(&self, u: &Controls) -> PitchControls {
+        self.mixer.pitch(&StickPct {
             lateral_pct: u.lateral_pct,
             longitudinal_pct: u.longitudinal_pct,
             collective_pct: u.collective_pct,
             pedal_pct: u.pedal_pct,
-        });
-        let omega_b = b.omega_body_rad_per_s();
-        let v_air = b.velocity_body_m_per_s() - b.ned_to_body() * env.wind_ned_m_per_s;
+        })
+    }
+
+    /// The main rotor's inputs from the pieces `derivatives` computes anyway (one definition for
+    /// the simulation and for `main_rotor_inputs`).
+    #[allow(clippy::too_many_arguments)]
+    fn rotor_inputs(
+        &self,
+        x: &VehicleState,
+        acc: &AccelEstimate,
+        pitch: &PitchControls,
+        air: &AirState,
+        (radius_m, radius_dot_m_per_s): (f64, f64),
+        omega_b: Vec3,
+        v_air: Vec3,
+    ) -> RotorInputs {
         let r_hub = self.r_hub_m;
         RotorInputs {
             hub_velocity_body_m_per_s: v_air + omega_b.cross(&r_hub),
@@ -644,12 +673,7 @@ impl<R: RotorModel> Vehicle<R> {
         let rho = air.density_kg_per_m3;
         let (radius_m, radius_dot, radius_clamped) =
             self.clamp_radius(u.radius_m, u.radius_dot_m_per_s);
-        let pitch: PitchControls = self.mixer.pitch(&StickPct {
-            lateral_pct: u.lateral_pct,
-            longitudinal_pct: u.longitudinal_pct,
-            collective_pct: u.collective_pct,
-            pedal_pct: u.pedal_pct,
-        });
+        let pitch = self.blade_pitch(u);
         let c_nb = b.ned_to_body();
         let omega_b = b.omega_body_rad_per_s();
         let v_air = b.velocity_body_m_per_s() - c_nb * env.wind_ned_m_per_s;
@@ -657,24 +681,8 @@ impl<R: RotorModel> Vehicle<R> {
 
         // Main rotor.
         let r_hub = self.r_hub_m;
-        let hub_specific_force = acc.specific_force_body_m_per_s2
-            + acc.omega_dot_body_rad_per_s2.cross(&r_hub)
-            + omega_b.cross(&omega_b.cross(&r_hub));
-        let rotor_in = RotorInputs {
-            hub_velocity_body_m_per_s: v_air + omega_b.cross(&r_hub),
-            omega_body_rad_per_s: omega_b,
-            omega_dot_body_rad_per_s2: acc.omega_dot_body_rad_per_s2,
-            hub_specific_force_body_m_per_s2: hub_specific_force,
-            theta0_rad: pitch.theta0_rad,
-            theta1s_rad: pitch.theta1s_rad,
-            theta1c_rad: pitch.theta1c_rad,
-            omega_rad_per_s: omega_rotor,
-            omega_dot_rad_per_s2: acc.rotor_omega_dot_rad_per_s2,
-            radius_m,
-            radius_dot_m_per_s: radius_dot,
-            rho_kg_per_m3: rho,
-            speed_of_sound_m_per_s: air.speed_of_sound_m_per_s,
-        };
+        let rotor_in =
+            self.rotor_inputs(x, acc, &pitch, &air, (radius_m, radius_dot), omega_b, v_air);
         let rotor_out = if comp.main_rotor {
             self.rotor.evaluate(&x.rotor, &rotor_in)
         } else {
