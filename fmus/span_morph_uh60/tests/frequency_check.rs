@@ -1,5 +1,5 @@
 //! Frequency check: the shipped FMU model's response to small stick doublets against the
-//! library's revolution-averaged linearisation about the same 40 kt trim.
+//! library's revolution-averaged linearisation about the same trim (40 kt and hover).
 //!
 //! Each stick in turn gets a doublet (+0.5 % for 0.5 s, then -0.5 % for 0.5 s) through the FMU.
 //! The FMU's response is taken as the difference from an unperturbed run restored from the same
@@ -33,7 +33,8 @@ struct Axis {
     state_row: usize,
 }
 
-const AXES: [Axis; 4] = [
+/// The axes that agree to the tolerance at 40 kt and in hover.
+const AXES: [Axis; 5] = [
     Axis {
         name: "lateral -> p",
         input_vr: vr::STICK_LATERAL,
@@ -56,13 +57,30 @@ const AXES: [Axis; 4] = [
         state_row: 2,
     },
     Axis {
-        name: "pedal -> r",
+        name: "pedal -> omega",
         input_vr: vr::PEDAL,
         input_col: 3,
-        output_vr: vr::BODY_R,
-        state_row: 5,
+        output_vr: vr::ROTOR_OMEGA,
+        state_row: 23,
+    },
+    Axis {
+        name: "pedal -> v",
+        input_vr: vr::PEDAL,
+        input_col: 3,
+        output_vr: vr::BODY_V,
+        state_row: 1,
     },
 ];
+
+/// Pedal to yaw rate: agrees to 3.6 % at 40 kt, differs by 8 to 10 % in hover (see
+/// [`pedal_doublet_in_hover_follows_the_linearisation`]).
+const PEDAL_TO_R: Axis = Axis {
+    name: "pedal -> r",
+    input_vr: vr::PEDAL,
+    input_col: 3,
+    output_vr: vr::BODY_R,
+    state_row: 5,
+};
 
 fn doublet(t_s: f64) -> f64 {
     if t_s < HALF_S {
@@ -151,11 +169,40 @@ fn rev_mean(x: &[f64], end: usize, rev: usize) -> f64 {
 }
 
 #[test]
-fn stick_doublets_follow_the_linearisation() {
+fn stick_doublets_follow_the_linearisation_at_40_kt() {
+    // The FMU's start value of trim.airspeed is 40 kt.
+    let airspeed_m_per_s = Parameters::from_start_values().airspeed_m_per_s;
+    check_doublets(airspeed_m_per_s, &AXES);
+    check_doublets(airspeed_m_per_s, &[PEDAL_TO_R]);
+}
+
+#[test]
+fn stick_doublets_follow_the_linearisation_in_hover() {
+    check_doublets(0.0, &AXES);
+}
+
+/// Known disagreement, kept as a failing check rather than a wider tolerance. In hover the FMU's
+/// yaw acceleration per % pedal is 8.7 % (first revolution) above the linear model's, at 0.1 %,
+/// 0.5 % and 2 % doublets alike (so not a nonlinearity), while side velocity and rotor speed
+/// agree to 1 %. Probable cause (an estimate, not yet verified by a run): the time-stepping
+/// vehicle feeds the rotor the previous evaluation's accelerations (rotor-speed rate, body
+/// angular acceleration; `uh60::vehicle::AccelEstimate`, GenHel's practice) while the
+/// linearisation holds them at their steady values, so the linear model lacks the reaction
+/// moment of the rotor-speed rate, which pedal changes by 1.1e-2 rad/s^2 per % in hover (4.9e-3
+/// at 40 kt, where the yaw excess is 3.6 %).
+#[test]
+#[ignore = "known disagreement: hover pedal -> r is 8-10 % above the linear model"]
+fn pedal_doublet_in_hover_follows_the_linearisation() {
+    check_doublets(0.0, &[PEDAL_TO_R]);
+}
+
+/// Trims library and FMU at `airspeed_m_per_s` (level, other parameters at their start values)
+/// and compares the doublet responses.
+fn check_doublets(airspeed_m_per_s: f64, axes: &[Axis]) {
     let p = Parameters::from_start_values();
     let vehicle = Vehicle::with_rotor(&p.vehicle_config(), MainRotor::build().unwrap()).unwrap();
     let request = TrimRequest {
-        airspeed_m_per_s: p.airspeed_m_per_s,
+        airspeed_m_per_s,
         flight_path_angle_rad: 0.0,
         lateral: LateralConstraint::Sideslip { sideslip_rad: 0.0 },
         heading_rad: 0.0,
@@ -177,11 +224,13 @@ fn stick_doublets_follow_the_linearisation() {
         resource_dir: None,
     };
     let mut m = SpanMorphUH60::instantiate(&ctx, &log).unwrap();
+    m.set_real(vr::TRIM_AIRSPEED, airspeed_m_per_s, &log)
+        .unwrap();
     m.enter_initialization(&log).unwrap();
     m.exit_initialization(&log).unwrap();
     // The FMU trims itself to the same request; its trim sticks are the linearisation's.
     let controls = &lin.full.input_groups[0];
-    for axis in &AXES {
+    for axis in axes {
         let fmu_trim = m.get_real(axis.input_vr).unwrap();
         let lib_trim = controls.trim[axis.input_col];
         // 1e-3 %: both come from the same trim solver on the same model and request.
@@ -197,14 +246,14 @@ fn stick_doublets_follow_the_linearisation() {
     let n_steps = (2.0 * HALF_S / H_S).round() as usize;
     let half = (HALF_S / H_S).round() as usize;
     println!(
-        "rotor revolution {t_rev:.4} s ({rev} steps of {H_S} s); doublet +-{AMPLITUDE_PCT} % \
+        "airspeed {airspeed_m_per_s:.3} m/s; rotor revolution {t_rev:.4} s ({rev} steps of {H_S} s); doublet +-{AMPLITUDE_PCT} % \
          for {HALF_S} s each"
     );
     println!("| axis | quantity | FMU | linear | (FMU - linear) / scale |");
     println!("|---|---|---|---|---|");
     // scale: the linear value for the accelerations, the axis's peak response for the rates.
     let mut failures = Vec::new();
-    for axis in &AXES {
+    for axis in axes {
         let base = fmu_response(&mut m, &log, &saved, axis, false, n_steps);
         let pert = fmu_response(&mut m, &log, &saved, axis, true, n_steps);
         let dy: Vec<f64> = pert.iter().zip(&base).map(|(a, b)| a - b).collect();
