@@ -184,12 +184,13 @@ fn stick_doublets_follow_the_linearisation_in_hover() {
 /// Known disagreement, kept as a failing check rather than a wider tolerance. In hover the FMU's
 /// yaw acceleration per % pedal is 8.7 % (first revolution) above the linear model's, at 0.1 %,
 /// 0.5 % and 2 % doublets alike (so not a nonlinearity), while side velocity and rotor speed
-/// agree to 1 %. Probable cause (an estimate, not yet verified by a run): the time-stepping
-/// vehicle feeds the rotor the previous evaluation's accelerations (rotor-speed rate, body
-/// angular acceleration; `uh60::vehicle::AccelEstimate`, GenHel's practice) while the
-/// linearisation holds them at their steady values, so the linear model lacks the reaction
-/// moment of the rotor-speed rate, which pedal changes by 1.1e-2 rad/s^2 per % in hover (4.9e-3
-/// at 40 kt, where the yaw excess is 3.6 %).
+/// agree to 1 %. Probable cause (read from the code, not yet verified by a run): the
+/// time-stepping vehicle feeds the rotor the previous evaluation's rotor-speed rate
+/// (`uh60::vehicle::AccelEstimate`), which enters the blade inertial loads and so the rotor
+/// torque; the linearisation closes the acceleration loop for the body angular acceleration and
+/// specific force only and evaluates the vehicle through `FlightModel`, whose implementation
+/// holds the rotor-speed rate at zero. Pedal changes that rate by 1.1e-2 rad/s^2 per % in hover
+/// and 4.9e-3 at 40 kt, where the yaw excess is 3.6 %, about in proportion.
 #[test]
 #[ignore = "known disagreement: hover pedal -> r is 8-10 % above the linear model"]
 fn pedal_doublet_in_hover_follows_the_linearisation() {
