@@ -8,6 +8,8 @@ cd "$ROOT"
 
 bash scripts/setup.sh
 cargo run --release --bin pack
+# The runner draws the rotor-disk figures with the engineers' command line (`spanmorph disk`).
+cargo build --release -p spanmorph-cli
 PYTHONPATH="$ROOT/python${PYTHONPATH:+:$PYTHONPATH}" \
     .venv/bin/python -m spanmorph_runner --ssp dist/SpanMorphClosedLoop.ssp --out results \
     run cruise40-retract
