@@ -206,6 +206,24 @@ pub struct StepReport {
     pub saturation_ended: [bool; 5],
 }
 
+/// Heading hold of the yaw axis: the heading held while the pilot's yaw-rate command is zero.
+/// A discrete state (captured, never integrated), so it lives beside the continuous states.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HeadingHold {
+    /// Heading to hold (rad).
+    pub psi_hold_rad: f64,
+    /// Whether `psi_hold_rad` holds a captured heading (false until the first step with a zero
+    /// yaw-rate command, and while the pilot commands a yaw rate).
+    pub engaged: bool,
+}
+
+/// `angle` wrapped into [-pi, pi) (a heading error the short way round).
+#[must_use]
+pub fn wrap_pi(angle_rad: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    (angle_rad + PI).rem_euclid(TAU) - PI
+}
+
 /// The controller: model, constants, filters (with their discretisation) and states.
 #[derive(Debug, Clone)]
 pub struct Controller {
@@ -219,6 +237,7 @@ pub struct Controller {
     vx_filter: FirstOrderFilter,
     vy_filter: FirstOrderFilter,
     state: ControllerState,
+    heading: HeadingHold,
     saturated: [bool; 5],
 }
 
@@ -304,6 +323,7 @@ impl Controller {
             vx_filter: FirstOrderFilter::new(f.ground_speed_tau_s),
             vy_filter: FirstOrderFilter::new(f.ground_speed_tau_s),
             state: ControllerState::default(),
+            heading: HeadingHold::default(),
             saturated: [false; 5],
         })
     }
@@ -330,9 +350,11 @@ impl Controller {
         Ok(())
     }
 
-    /// Integrators and filters back to zero, saturation episodes closed.
+    /// Integrators and filters back to zero, saturation episodes closed, heading released (the
+    /// next step with a zero yaw-rate command captures it again).
     pub fn reset(&mut self) {
         self.state = ControllerState::default();
+        self.heading = HeadingHold::default();
         self.saturated = [false; 5];
     }
 
@@ -357,15 +379,53 @@ impl Controller {
     pub fn saturated(&self) -> [bool; 5] {
         self.saturated
     }
+    /// The heading hold (captured heading and whether it is engaged).
+    #[must_use]
+    pub fn heading_hold(&self) -> HeadingHold {
+        self.heading
+    }
+    /// Restores the heading hold (e.g. from an FMU state image).
+    pub fn set_heading_hold(&mut self, heading: HeadingHold) {
+        self.heading = heading;
+    }
+    /// The heading hold in force for `inputs`: released while the pilot commands a yaw rate,
+    /// captured at the measured heading when the command is zero and it was not engaged
+    /// (initialisation, or the command just returned to zero).
+    #[must_use]
+    pub fn heading_hold_for(&self, inputs: &Inputs) -> HeadingHold {
+        if inputs.commands.yaw_rate_rad_per_s != 0.0 {
+            HeadingHold::default()
+        } else if self.heading.engaged {
+            self.heading
+        } else {
+            HeadingHold {
+                psi_hold_rad: inputs.measurements.psi_rad,
+                engaged: true,
+            }
+        }
+    }
+
     /// Restores states (e.g. from an FMU state image).
     pub fn set_state(&mut self, state: ControllerState, saturated: [bool; 5]) {
         self.state = state;
         self.saturated = saturated;
     }
 
-    /// The law for controller state `s` and `inputs` (no validation, no side effects).
+    /// The law for controller state `s` and `inputs` with the controller's own heading hold
+    /// (no validation, no side effects).
     #[must_use]
     pub fn evaluate(&self, s: &ControllerState, inputs: &Inputs) -> Evaluation {
+        self.evaluate_with_heading(s, &self.heading, inputs)
+    }
+
+    /// The law for controller state `s`, heading hold `heading` and `inputs`.
+    #[must_use]
+    pub fn evaluate_with_heading(
+        &self,
+        s: &ControllerState,
+        heading: &HeadingHold,
+        inputs: &Inputs,
+    ) -> Evaluation {
         let m = &inputs.measurements;
         let c = &inputs.commands;
         let g = &self.gains;
@@ -426,7 +486,15 @@ impl Controller {
         let e_phi = s.roll_ref[0] - dx[idx::PHI];
         let e_theta = s.pitch_ref[0] - dx[idx::THETA];
         let e_vz = s.heave_ref - dvz;
-        let e_r = s.yaw_ref - dx[idx::R];
+        // Heading hold: with the pilot's yaw-rate command zero, the rate reference gains
+        // K_psi (psi_hold - psi), so a steady e_r = 0 (whatever the integral holds) forces
+        // psi = psi_hold. K_psi = 0 is the paper's pure PI on yaw rate.
+        let heading_rate = if heading.engaged && c.yaw_rate_rad_per_s == 0.0 {
+            g.yaw_heading_gain_per_s * wrap_pi(heading.psi_hold_rad - m.psi_rad)
+        } else {
+            0.0
+        };
+        let e_r = s.yaw_ref + heading_rate - dx[idx::R];
         let nu_phi = rates.roll_ref[1]
             + g.roll.kp * e_phi
             + g.roll.kd * (s.roll_ref[1] - att_rates[0])
@@ -564,7 +632,10 @@ impl Controller {
     /// The output for the current state and `inputs`, without advancing (initialisation).
     pub fn output(&self, inputs: &Inputs) -> Result<Output, FcsError> {
         inputs.validate()?;
-        Ok(self.evaluate(&self.state, inputs).output)
+        let heading = self.heading_hold_for(inputs);
+        Ok(self
+            .evaluate_with_heading(&self.state, &heading, inputs)
+            .output)
     }
 
     /// One discrete step of `h_s`: the output from the inputs at the step's start (held over the
@@ -575,6 +646,7 @@ impl Controller {
             return Err(FcsError::StepSize(h_s));
         }
         inputs.validate()?;
+        self.heading = self.heading_hold_for(inputs);
         let ev = self.evaluate(&self.state, inputs);
         let r = &ev.rates;
         let fc = ev.filter_commands;

@@ -73,12 +73,28 @@ pub struct Gains {
     pub heave_pi: PiGains,
     pub heave_pii: PiiGains,
     pub yaw: PiGains,
+    /// Heading hold K_psi (1/s): the yaw-rate reference gains `K_psi * wrap(psi_hold - psi)`
+    /// while the pilot's yaw-rate command is zero. Zero gives the paper's pure PI on yaw rate.
+    #[serde(default = "default_heading_gain")]
+    pub yaw_heading_gain_per_s: f64,
     /// Outer loop on V_X and V_Y (the same gains on both).
     pub ground_speed: PiGains,
     pub governor: GovernorGains,
     pub filters: FilterConstants,
     /// g in B_TRC = [[0 -g],[g 0]].
     pub gravity_m_per_s2: f64,
+}
+
+/// Default heading-hold gain (1/s). With the ideal inversion the yaw axis is
+/// `s^3 + K_P s^2 + (K_I + K_P K_psi) s + K_I K_psi`; for the paper's K_P = 1, K_I = 6.25 it is
+/// stable for K_psi < K_P K_I / (K_I - K_P^2) = 1.19 1/s. 0.5 1/s (a fifth of the yaw filter's
+/// 1/0.4 s, 0.42 of the bound) puts the heading pole at -0.48 1/s (time constant 2.1 s) and
+/// moves the rate poles from the pure PI's -0.50 +- 2.45j to -0.26 +- 2.54j (see
+/// docs/controller.md).
+pub const DEFAULT_HEADING_GAIN_PER_S: f64 = 0.5;
+
+fn default_heading_gain() -> f64 {
+    DEFAULT_HEADING_GAIN_PER_S
 }
 
 impl Default for Gains {
@@ -102,6 +118,7 @@ impl Default for Gains {
                 kii: 0.025,
             },
             yaw: PiGains { kp: 1.0, ki: 6.25 },
+            yaw_heading_gain_per_s: DEFAULT_HEADING_GAIN_PER_S,
             ground_speed: PiGains { kp: 0.8, ki: 0.16 },
             governor: GovernorGains {
                 kp_pct_per_rad_per_s: 3.0,
@@ -170,6 +187,7 @@ impl Gains {
             ("heave.pii.kii", self.heave_pii.kii),
             ("yaw.kp", self.yaw.kp),
             ("yaw.ki", self.yaw.ki),
+            ("yaw.headingGain", self.yaw_heading_gain_per_s),
             ("groundSpeed.kp", self.ground_speed.kp),
             ("groundSpeed.ki", self.ground_speed.ki),
             ("governor.kp", self.governor.kp_pct_per_rad_per_s),

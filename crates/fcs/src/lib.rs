@@ -23,8 +23,8 @@ pub mod inversion;
 pub mod outer_loop;
 
 pub use controller::{
-    Commands, Controller, ControllerState, Evaluation, Inputs, Measurements, Output, Signals,
-    TrimSticks, N_STATES,
+    wrap_pi, Commands, Controller, ControllerState, Evaluation, HeadingHold, Inputs, Measurements,
+    Output, Signals, TrimSticks, N_STATES,
 };
 pub use error::FcsError;
 pub use gains::{Gains, HeaveCompensator, Options};

@@ -22,7 +22,12 @@ fn controller(p: &Plant, outer_loop: bool) -> Controller {
         outer_loop,
         ..Options::default()
     };
-    Controller::new(model, Gains::default(), options).unwrap()
+    // The paper's pure PI on yaw rate (no heading hold): the yaw checks are against its filter.
+    let gains = Gains {
+        yaw_heading_gain_per_s: 0.0,
+        ..Gains::default()
+    };
+    Controller::new(model, gains, options).unwrap()
 }
 
 /// Runs 8 s with constant commands; calls `check(t, loop, measured V_Z increment)` every step.

@@ -1,17 +1,17 @@
 //! The model's FMU-state bytes (little-endian): every Real parameter and input in table order,
 //! the Integer, Boolean and String parameters, then, when running, the model file's text, the
-//! controller states, the saturation episodes and the held outputs. The FMI layer adds its own
+//! controller states, the saturation episodes, the heading hold and the held outputs. The FMI layer adds its own
 //! framing (version, length, checksum); this format still checks its own version, lengths and
 //! values so that bytes from another model or version are refused rather than misread. Keeping
 //! the model text makes the image self-contained: a restore does not depend on the file still
 //! being there or unchanged.
 
-use fcs::{ControllerState, Output, Signals, N_STATES};
+use fcs::{ControllerState, HeadingHold, Output, Signals, N_STATES};
 
 use crate::variables::{input_mut, parameter, parameter_mut, real_writables, start_values};
 use crate::{build_controller, DynamicInversionFcs, Running, Settings};
 
-const VERSION: u8 = 1;
+const VERSION: u8 = 2;
 
 #[derive(Debug, thiserror::Error)]
 pub(crate) enum StateError {
@@ -86,6 +86,9 @@ pub(crate) fn encode(m: &DynamicInversionFcs) -> Vec<u8> {
         for b in run.controller.saturated() {
             w.flag(b);
         }
+        let hold = run.controller.heading_hold();
+        w.f64(hold.psi_hold_rad);
+        w.flag(hold.engaged);
         let o = &run.output;
         for x in o.sticks_pct {
             w.f64(x);
@@ -178,6 +181,12 @@ pub(crate) fn decode(bytes: &[u8]) -> Result<(Settings, fcs::Inputs, Option<Runn
             *b = r.flag()?;
         }
         controller.set_state(ControllerState::from_array(&a), saturated);
+        let psi_hold_rad = r.f64()?;
+        let engaged = r.flag()?;
+        controller.set_heading_hold(HeadingHold {
+            psi_hold_rad,
+            engaged,
+        });
         let mut output = Output::default();
         for x in &mut output.sticks_pct {
             *x = r.f64()?;

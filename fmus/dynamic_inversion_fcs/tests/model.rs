@@ -140,6 +140,7 @@ fn start_values_are_the_library_defaults() {
         (vr::HEAVE_PI_KI, g.heave_pi.ki),
         (vr::HEAVE_PII_KII, g.heave_pii.kii),
         (vr::YAW_KI, g.yaw.ki),
+        (vr::YAW_HEADING_GAIN, g.yaw_heading_gain_per_s),
         (vr::GROUND_SPEED_KP, g.ground_speed.kp),
         (vr::GOVERNOR_KC, g.governor.kc),
         (vr::FILTER_ROLL_OMEGA_N, g.filters.roll.omega_n_rad_per_s),
@@ -403,4 +404,30 @@ fn saturation_is_flagged_while_it_lasts() {
     m.do_step(0.01, 0.01, &log);
     assert!(!m.get_boolean(vr::SATURATED_COLLECTIVE).unwrap());
     let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn heading_hold_is_part_of_the_saved_state() {
+    let (mut m, log, dir) = running("heading");
+    // Captured at 0.1 rad on the first step with a zero yaw-rate command.
+    m.set_real(vr::EULER_PSI, 0.1, &log).unwrap();
+    m.do_step(0.0, 0.01, &log);
+    let bytes = m.save_state();
+    let run = |m: &mut DynamicInversionFcs| {
+        m.set_real(vr::EULER_PSI, 0.3, &log).unwrap();
+        m.do_step(0.01, 0.01, &log);
+        m.get_real(vr::PEDAL).unwrap()
+    };
+    let held = run(&mut m);
+    let _ = std::fs::remove_dir_all(&dir);
+    let (mut fresh, _) = instance(None);
+    fresh.restore_state(&bytes).unwrap();
+    assert_eq!(run(&mut fresh).to_bits(), held.to_bits());
+    // A 0.2 rad heading error moves the pedal: a fresh capture at 0.3 rad would not.
+    let (mut recaptured, _, dir2) = running("heading2");
+    recaptured.set_real(vr::EULER_PSI, 0.3, &log).unwrap();
+    recaptured.do_step(0.0, 0.01, &log);
+    recaptured.do_step(0.01, 0.01, &log);
+    assert!((recaptured.get_real(vr::PEDAL).unwrap() - held).abs() > 1e-6);
+    let _ = std::fs::remove_dir_all(dir2);
 }
