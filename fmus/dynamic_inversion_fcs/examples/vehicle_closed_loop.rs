@@ -1,10 +1,12 @@
 //! The controller closed around the nonlinear vehicle library (no FMI): trim at 40 kt, build
 //! the controller on the vehicle's own 8-state linearisation, then fly a radius retraction
 //! 26.8 -> 22.8 ft (smooth ramp over 60 s from t = 30 s) with PI and with PII heave control,
-//! and print the altitude loss, the worst ground-speed errors and the saturation count.
+//! and print the altitude loss, the worst ground-speed errors, the heading change and the
+//! saturation count.
 //!
-//! `cargo run --release -p dynamic_inversion_fcs --example vehicle_closed_loop [-- DURATION_S [TARGET_FT]]`
-//! (defaults 180 s, 22.8 ft; 31.5 ft is the extension case).
+//! `cargo run --release -p dynamic_inversion_fcs --example vehicle_closed_loop [-- DURATION_S [TARGET_FT [K_PSI]]]`
+//! (defaults 180 s, 22.8 ft, the default heading gain; 31.5 ft is the extension case, K_PSI = 0
+//! the pure PI yaw axis).
 
 use fcs::inversion::heading_frame_velocity;
 use fcs::{
@@ -31,6 +33,12 @@ fn radius_m(t: f64, target_ft: f64) -> (f64, f64) {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let duration_s: f64 = std::env::args().nth(1).map_or(Ok(180.0), |a| a.parse())?;
     let target_ft: f64 = std::env::args().nth(2).map_or(Ok(22.8), |a| a.parse())?;
+    let gains = Gains {
+        yaw_heading_gain_per_s: std::env::args()
+            .nth(3)
+            .map_or(Ok(Gains::default().yaw_heading_gain_per_s), |a| a.parse())?,
+        ..Gains::default()
+    };
     let vehicle = Vehicle::new(&VehicleConfig::study())?;
     let req = TrimRequest::level(40.0 * KT_TO_M_PER_S, 200.0 * FT_TO_M, 26.8 * FT_TO_M);
     let res = trim(&vehicle, &req, &TrimOptions::default())?;
@@ -54,10 +62,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             heave,
             ..Options::default()
         };
-        let mut c = Controller::new(model.clone(), Gains::default(), options)?;
+        let mut c = Controller::new(model.clone(), gains, options)?;
         let mut x = res.state.to_vehicle_state();
         let mut acc = AccelEstimate::steady(&x.body);
         let h0 = -x.body.down_m;
+        let psi0 = x.body.psi;
+        let mut worst_dpsi = 0.0f64;
         let (vx0, vy0, _) =
             heading_frame_velocity(x.body.u, x.body.v, x.body.w, x.body.phi, x.body.theta);
         let h = 0.01;
@@ -116,13 +126,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 heading_frame_velocity(x.body.u, x.body.v, x.body.w, x.body.phi, x.body.theta);
             worst_vx = worst_vx.max((vx - vx0).abs());
             worst_vy = worst_vy.max((vy - vy0).abs());
+            worst_dpsi = worst_dpsi.max(fcs::wrap_pi(x.body.psi - psi0).abs());
             if !(x.body.u.is_finite() && x.body.down_m.is_finite()) {
                 return Err(format!("{heave:?}: diverged at t = {t} s").into());
             }
         }
         let final_dh = -x.body.down_m - h0;
         println!(
-            "{heave:?}: largest altitude change {worst_dh:.3} m at {t_worst:.1} s, final {final_dh:.3} m; worst |dV_X| {worst_vx:.3} m/s, |dV_Y| {worst_vy:.3} m/s; rotor speed {:.3} rad/s; saturation episodes {saturations}",
+            "{heave:?}: largest altitude change {worst_dh:.3} m at {t_worst:.1} s, final {final_dh:.3} m; worst |dV_X| {worst_vx:.3} m/s, |dV_Y| {worst_vy:.3} m/s; heading change worst {:.3} deg, final {:.3} deg; rotor speed {:.3} rad/s; saturation episodes {saturations}",
+            worst_dpsi.to_degrees(),
+            fcs::wrap_pi(x.body.psi - psi0).to_degrees(),
             x.engine.omega_rad_per_s
         );
     }
