@@ -57,13 +57,10 @@ NOTES = [
     "  end-radius trim of the vehicle alone shows the same, which points to the vehicle model",
     "  at the extended span (candidates: tip twist and chord of the sliding section, the Mach",
     "  tables), not to the controller or the wiring; the cause is not established. Not tuned.",
-    "- *Heading within 1 deg*: the heading moves during the morph, while the main-rotor torque",
-    "  changes, and does **not** return afterwards (heading offset at 180 s, per scenario, in",
-    "  the table below). A likely cause: the controller holds heading through the integral of",
-    "  the yaw-rate error, which is not the heading error once the attitudes have changed",
-    "  (psi_dot = (q sin phi + r cos phi) / cos theta); it has no torque feed-forward on R_span",
-    "  either. A controller",
-    "  matter (reproducer: `python -m spanmorph_runner run cruise40-extend`), not tuned here.",
+    "- *Heading within 1 deg*: with the paper's pure PI on yaw-rate error the heading ended 0.7",
+    "  to 1.3 deg off after a morph (the rate integral is the heading change and must hold the",
+    "  pedal offset the morph needs); the controller's heading hold (`yaw.headingGain`, 0.5 1/s,",
+    "  docs/controller.md) removes the offset: worst heading errors are now in the table below.",
     "",
 ]
 

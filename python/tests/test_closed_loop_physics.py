@@ -123,11 +123,6 @@ def test_ground_speeds_within_1_kt(runs) -> None:
 
 
 @long_only
-@pytest.mark.xfail(
-    strict=True,
-    reason="the controller leaves a steady heading offset above 1 deg after extension and "
-    "hover retraction (docs/results.md); kept failing until the controller holds heading",
-)
 def test_heading_within_1_deg(runs) -> None:
     for name, s in runs.items():
         assert s["worst_heading_error_deg"] < 1.0, (name, s["worst_heading_error_deg"])
