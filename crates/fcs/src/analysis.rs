@@ -10,7 +10,7 @@ use nalgebra::{Complex, DMatrix};
 
 use crate::controller::{Controller, ControllerState, Inputs, Measurements, N_STATES};
 use crate::gains::HeaveCompensator;
-use crate::inversion::{heading_frame_velocity, idx, InversionModel, Vector8};
+use crate::inversion::{InversionModel, Vector8};
 
 /// The closed-loop matrix and the names of its states.
 #[derive(Debug, Clone, PartialEq)]
@@ -52,27 +52,8 @@ fn active_states(c: &Controller) -> Vec<usize> {
 }
 
 fn measurements(plant: &InversionModel, dx: &Vector8) -> Measurements {
-    let x = plant.x_trim + dx;
-    let (vx, vy, vz) =
-        heading_frame_velocity(x[idx::U], x[idx::V], x[idx::W], x[idx::PHI], x[idx::THETA]);
-    Measurements {
-        u_m_per_s: x[idx::U],
-        v_m_per_s: x[idx::V],
-        w_m_per_s: x[idx::W],
-        p_rad_per_s: x[idx::P],
-        q_rad_per_s: x[idx::Q],
-        r_rad_per_s: x[idx::R],
-        phi_rad: x[idx::PHI],
-        theta_rad: x[idx::THETA],
-        psi_rad: 0.0,
-        ground_speed_longitudinal_m_per_s: vx,
-        ground_speed_lateral_m_per_s: vy,
-        ground_speed_vertical_m_per_s: vz,
-        altitude_m: 0.0,
-        // Not a state of the reduced plant: the governor is left out of the closed loop.
-        omega_rad_per_s: 0.0,
-        radius_m: plant.radius_trim_m,
-    }
+    // Rotor speed is not a state of the reduced plant: the governor is left out of the closed loop.
+    Measurements::of_reduced_state(&(plant.x_trim + dx), 0.0, 0.0, plant.radius_trim_m)
 }
 
 /// The closed loop of `controller` around `plant` (sticks unlimited: a small-perturbation

@@ -24,7 +24,7 @@ use crate::compensator::{integrate_once, integrate_twice};
 use crate::filters::{FirstOrderFilter, SecondOrderFilter};
 use crate::gains::{Gains, HeaveCompensator, Options};
 use crate::governor::throttle_pct;
-use crate::inversion::{idx, InversionModel, Vector8};
+use crate::inversion::{heading_frame_velocity, idx, InversionModel, Vector8};
 use crate::outer_loop::attitude_commands;
 use crate::FcsError;
 
@@ -47,6 +47,39 @@ pub struct Measurements {
     pub altitude_m: f64,
     pub omega_rad_per_s: f64,
     pub radius_m: f64,
+}
+
+impl Measurements {
+    /// The measurements of a reduced-model plant at total state `x` ([u v w p q r phi theta]),
+    /// as the vehicle publishes them: heading-frame ground speeds from the rigid-body kinematics,
+    /// heading zero; altitude, rotor speed and radius are not states of that plant and are given.
+    #[must_use]
+    pub fn of_reduced_state(
+        x: &Vector8,
+        altitude_m: f64,
+        omega_rad_per_s: f64,
+        radius_m: f64,
+    ) -> Self {
+        let (vx, vy, vz) =
+            heading_frame_velocity(x[idx::U], x[idx::V], x[idx::W], x[idx::PHI], x[idx::THETA]);
+        Measurements {
+            u_m_per_s: x[idx::U],
+            v_m_per_s: x[idx::V],
+            w_m_per_s: x[idx::W],
+            p_rad_per_s: x[idx::P],
+            q_rad_per_s: x[idx::Q],
+            r_rad_per_s: x[idx::R],
+            phi_rad: x[idx::PHI],
+            theta_rad: x[idx::THETA],
+            psi_rad: 0.0,
+            ground_speed_longitudinal_m_per_s: vx,
+            ground_speed_lateral_m_per_s: vy,
+            ground_speed_vertical_m_per_s: vz,
+            altitude_m,
+            omega_rad_per_s,
+            radius_m,
+        }
+    }
 }
 
 /// Trim sticks published by the vehicle (%).

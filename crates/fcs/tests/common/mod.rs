@@ -2,7 +2,7 @@
 //! integrated with RK4 in continuous time (or stepped with the discrete law).
 #![allow(dead_code)]
 
-use fcs::inversion::{heading_frame_velocity, idx, Matrix8, Vector8, STATE_NAMES};
+use fcs::inversion::{idx, Matrix8, Vector8, STATE_NAMES};
 use fcs::{Commands, Controller, ControllerState, Inputs, Measurements, TrimSticks, N_STATES};
 use lti::{DMatrix, InputGroup, LinearModel, OperatingPoint, Signal};
 use nalgebra::{SMatrix, SVector};
@@ -204,26 +204,7 @@ pub struct Loop {
 /// Measurements of the linear plant as the vehicle publishes them: total states and the
 /// heading-frame ground speeds from the rigid-body kinematics.
 pub fn measure(p: &Plant, dx: &Vector8, dh_m: f64, radius_m: f64) -> Measurements {
-    let x = p.x0 + dx;
-    let (vx, vy, vz) =
-        heading_frame_velocity(x[idx::U], x[idx::V], x[idx::W], x[idx::PHI], x[idx::THETA]);
-    Measurements {
-        u_m_per_s: x[idx::U],
-        v_m_per_s: x[idx::V],
-        w_m_per_s: x[idx::W],
-        p_rad_per_s: x[idx::P],
-        q_rad_per_s: x[idx::Q],
-        r_rad_per_s: x[idx::R],
-        phi_rad: x[idx::PHI],
-        theta_rad: x[idx::THETA],
-        psi_rad: 0.0,
-        ground_speed_longitudinal_m_per_s: vx,
-        ground_speed_lateral_m_per_s: vy,
-        ground_speed_vertical_m_per_s: vz,
-        altitude_m: 61.0 + dh_m,
-        omega_rad_per_s: OMEGA_REF,
-        radius_m,
-    }
+    Measurements::of_reduced_state(&(p.x0 + dx), 61.0 + dh_m, OMEGA_REF, radius_m)
 }
 
 pub fn inputs(p: &Plant, l: &Loop, commands: Commands, radius_m: f64) -> Inputs {
