@@ -27,6 +27,9 @@ const FULL_ALPHA_MIN_DEG: f64 = -180.0;
 const FULL_ALPHA_STEP_DEG: f64 = 2.0;
 const FULL_N_ALPHA: usize = 181;
 
+type MachTable = [f64; MACH_N_ALPHA * MACH_N_MACH];
+type FullTable = [f64; FULL_N_ALPHA];
+
 /// Lift and drag coefficient of a section.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SectionCoefficients {
@@ -38,12 +41,13 @@ pub struct SectionCoefficients {
 #[derive(Debug, Clone)]
 pub struct Airfoil {
     name: &'static str,
-    /// c_l, c_d at [mach_index * MACH_N_ALPHA + alpha_index].
-    cl_mach: Vec<f64>,
-    cd_mach: Vec<f64>,
+    /// c_l, c_d at [mach_index * MACH_N_ALPHA + alpha_index]. Fixed-size, so that the index
+    /// arithmetic of a look-up (clamped to the grid) needs no bounds check.
+    cl_mach: Box<MachTable>,
+    cd_mach: Box<MachTable>,
     /// c_l, c_d at the alpha index of the +-180 deg table.
-    cl_full: Vec<f64>,
-    cd_full: Vec<f64>,
+    cl_full: Box<FullTable>,
+    cd_full: Box<FullTable>,
 }
 
 #[derive(serde::Deserialize)]
@@ -88,9 +92,8 @@ impl Airfoil {
         full_file: &'static str,
         full_csv: &str,
     ) -> Result<Self, DataError> {
-        let n_mach = MACH_N_ALPHA * MACH_N_MACH;
-        let mut cl_mach = vec![f64::NAN; n_mach];
-        let mut cd_mach = vec![f64::NAN; n_mach];
+        let mut cl_mach = Box::new([f64::NAN; MACH_N_ALPHA * MACH_N_MACH]);
+        let mut cd_mach = Box::new([f64::NAN; MACH_N_ALPHA * MACH_N_MACH]);
         let mut reader = csv::Reader::from_reader(mach_csv.as_bytes());
         for row in reader.deserialize::<MachRow>() {
             let row = row.map_err(|e| invalid(mach_file, e.to_string()))?;
@@ -113,11 +116,11 @@ impl Airfoil {
             cl_mach[k] = row.cl;
             cd_mach[k] = row.cd;
         }
-        if cl_mach.iter().chain(&cd_mach).any(|v| !v.is_finite()) {
+        if cl_mach.iter().chain(cd_mach.iter()).any(|v| !v.is_finite()) {
             return Err(invalid(mach_file, "incomplete (alpha, Mach) grid"));
         }
-        let mut cl_full = vec![f64::NAN; FULL_N_ALPHA];
-        let mut cd_full = vec![f64::NAN; FULL_N_ALPHA];
+        let mut cl_full = Box::new([f64::NAN; FULL_N_ALPHA]);
+        let mut cd_full = Box::new([f64::NAN; FULL_N_ALPHA]);
         let mut reader = csv::Reader::from_reader(full_csv.as_bytes());
         for row in reader.deserialize::<FullRow>() {
             let row = row.map_err(|e| invalid(full_file, e.to_string()))?;
@@ -128,7 +131,7 @@ impl Airfoil {
             cl_full[ia.round() as usize] = row.cl;
             cd_full[ia.round() as usize] = row.cd;
         }
-        if cl_full.iter().chain(&cd_full).any(|v| !v.is_finite()) {
+        if cl_full.iter().chain(cd_full.iter()).any(|v| !v.is_finite()) {
             return Err(invalid(full_file, "incomplete -180..180 deg table"));
         }
         Ok(Self {
@@ -174,12 +177,12 @@ impl Airfoil {
     }
 
     #[inline]
-    fn bilinear(table: &[f64], alpha_deg: f64, mach: f64) -> f64 {
+    fn bilinear(table: &MachTable, alpha_deg: f64, mach: f64) -> f64 {
         Self::bilinear_at(table, alpha_deg, Self::mach_position(mach))
     }
 
     #[inline]
-    fn bilinear_at(table: &[f64], alpha_deg: f64, (im, fm): (usize, f64)) -> f64 {
+    fn bilinear_at(table: &MachTable, alpha_deg: f64, (im, fm): (usize, f64)) -> f64 {
         let (ia, fa) = grid_position(
             alpha_deg,
             MACH_ALPHA_MIN_DEG,
@@ -194,7 +197,7 @@ impl Airfoil {
     }
 
     #[inline]
-    fn linear(table: &[f64], alpha_deg: f64) -> f64 {
+    fn linear(table: &FullTable, alpha_deg: f64) -> f64 {
         let (i, f) = grid_position(
             alpha_deg,
             FULL_ALPHA_MIN_DEG,
@@ -343,11 +346,13 @@ pub fn atan2_fast(y: f64, x: f64) -> f64 {
         return y.atan2(x);
     }
     let swap = ay > ax;
-    let t = if swap { ax / ay } else { ay / ax };
-    let (t, base) = if t > TAN_15_DEG {
-        ((SQRT3 * t - 1.0) / (t + SQRT3), FRAC_PI_6)
+    let (num, den) = if swap { (ax, ay) } else { (ay, ax) };
+    // t = num / den in [0, 1]; above tan(15 deg) the reduced argument (sqrt3 t - 1) / (t + sqrt3)
+    // is formed from num and den directly: one division either way.
+    let (t, base) = if num > TAN_15_DEG * den {
+        ((SQRT3 * num - den) / (num + SQRT3 * den), FRAC_PI_6)
     } else {
-        (t, 0.0)
+        (num / den, 0.0)
     };
     let t2 = t * t;
     let series = t

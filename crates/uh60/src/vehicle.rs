@@ -348,6 +348,14 @@ impl AccelEstimate {
     }
 }
 
+/// The vehicle evaluated at one state and one set of controls.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Evaluation {
+    /// dx/dt in the order of [`VehicleState::to_vec`].
+    pub state_dot: [f64; VehicleState::LEN],
+    pub outputs: VehicleOutputs,
+}
+
 /// Loads of each component about the CG, body axes.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct LoadBreakdown {
@@ -901,12 +909,43 @@ impl<R: RotorModel> Vehicle<R> {
         acc: &mut AccelEstimate,
         dt: f64,
     ) -> VehicleOutputs {
-        let (k1, o1) = self.derivatives(x, u, env, acc);
-        acc.update_from(&o1);
-        self.rk4_from(x, &k1.to_vec(), u, env, acc, dt);
-        let (_, out) = self.derivatives(x, u, env, acc);
-        acc.update_from(&out);
-        out
+        let first = self.evaluate(x, u, env, acc);
+        self.step_from(x, &first, u, env, acc, dt).outputs
+    }
+
+    /// The derivative and the outputs at (x, u), with `acc` updated from them: the first stage of
+    /// [`Self::step_from`].
+    pub fn evaluate(
+        &self,
+        x: &VehicleState,
+        u: &Controls,
+        env: &Environment,
+        acc: &mut AccelEstimate,
+    ) -> Evaluation {
+        let (k, outputs) = self.derivatives(x, u, env, acc);
+        acc.update_from(&outputs);
+        Evaluation {
+            state_dot: k.to_vec(),
+            outputs,
+        }
+    }
+
+    /// One RK4 step of `dt` seconds from `first`, the evaluation at (x, u) that `acc` was last
+    /// updated from: [`Self::evaluate`] or the previous step's end evaluation when the controls
+    /// have not changed (first-same-as-last: 4 evaluations per step instead of 5; the first stage
+    /// then sees the acceleration estimate of one evaluation earlier, as in [`Self::step_n`]).
+    /// Returns the evaluation at the end of the step, `acc` updated from it.
+    pub fn step_from(
+        &self,
+        x: &mut VehicleState,
+        first: &Evaluation,
+        u: &Controls,
+        env: &Environment,
+        acc: &mut AccelEstimate,
+        dt: f64,
+    ) -> Evaluation {
+        self.rk4_from(x, &first.state_dot, u, env, acc, dt);
+        self.evaluate(x, u, env, acc)
     }
 
     /// `n` RK4 steps of `dt` seconds with the controls held, returning the outputs at the end.

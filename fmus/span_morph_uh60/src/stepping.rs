@@ -10,7 +10,9 @@ use crate::initial::TrimInfo;
 use crate::outputs::Published;
 use crate::plant::Plant;
 use crate::settings::InputValues;
-use uh60::vehicle::{AccelEstimate, Environment, RotorModel, Vehicle, VehicleState};
+use uh60::vehicle::{
+    AccelEstimate, Controls, Environment, Evaluation, RotorModel, Vehicle, VehicleState,
+};
 
 /// Rotor speed below this fraction of nominal is a collapse (no recovery in the model's range).
 pub const ROTOR_SPEED_COLLAPSE_RATIO: f64 = 0.5;
@@ -135,11 +137,21 @@ impl Running {
         let rate = (radius_end_m - radius_start_m) / h;
         let n = sub_step_count(h, dt);
         let mut elapsed = 0.0;
+        // The end evaluation of a sub-step is the next sub-step's first stage when the controls are
+        // the same (the radius is not moving): 4 evaluations instead of 5.
+        let mut last: Option<(Controls, Evaluation)> = None;
         for k in 0..n {
             let dt_k = if k + 1 == n { h - elapsed } else { dt };
             let controls = inputs.controls(radius_start_m + rate * (elapsed + 0.5 * dt_k), rate);
             let (x0, acc0) = (self.state, self.acc);
-            let out = vehicle.step(&mut self.state, &controls, env, &mut self.acc, dt_k);
+            let first = match last {
+                Some((c, e)) if c == controls => e,
+                _ => vehicle.evaluate(&self.state, &controls, env, &mut self.acc),
+            };
+            let end =
+                vehicle.step_from(&mut self.state, &first, &controls, env, &mut self.acc, dt_k);
+            last = Some((controls, end));
+            let out = end.outputs;
             if let Some(reason) = out_of_bounds(vehicle, &self.state) {
                 self.state = x0;
                 self.acc = acc0;

@@ -48,7 +48,7 @@ impl MainRotor {
         let radius = pre.radius_m;
         let e = self.hinge_m();
         let b_r = self.config().tip_loss_factor * radius;
-        let el = &mut pre.elements;
+        let el = std::sync::Arc::make_mut(&mut pre.elements);
         el.n = n_r;
         for i in 0..n_r {
             let r = r0 + (radius - r0) * i as f64 / (n_r - 1) as f64;
@@ -80,11 +80,10 @@ impl MainRotor {
             let beta_dot = out.beta0_dot
                 + (out.beta1c_dot + om * out.beta1s_rad) * cp
                 + (out.beta1s_dot - om * out.beta1c_rad) * sp;
-            let f = BladeFrame::new(psi, beta);
-            let (vb0, vb1) = MainRotor::blade_velocity(&pre, &f, beta, beta_dot);
-            let a = psi + self.config().swashplate_phase_rad;
-            let theta_b = u.theta0_rad + u.theta1c_rad * a.cos() + u.theta1s_rad * a.sin()
-                - self.config().delta3_tan * beta;
+            let sc_beta = beta.sin_cos();
+            let f = BladeFrame::from_sin_cos((sp, cp), sc_beta);
+            let (vb0, vb1) = MainRotor::blade_velocity(&pre, &f, sc_beta.1, beta_dot);
+            let theta_b = self.blade_pitch(u, psi, (sp, cp), beta);
             let lam_h = x.lambda[1] * sp + x.lambda[2] * cp;
             for i in 0..n_r {
                 let r = self.element(
@@ -95,7 +94,7 @@ impl MainRotor {
                     theta_b.tan(),
                     x.lambda[0],
                     lam_h,
-                    beta.sin_cos(),
+                    sc_beta,
                     i,
                 );
                 samples.push(DiskSample {

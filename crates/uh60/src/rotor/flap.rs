@@ -49,8 +49,13 @@ impl BladeFrame {
     #[inline]
     #[must_use]
     pub fn new(psi: f64, beta: f64) -> Self {
-        let (sp, cp) = psi.sin_cos();
-        let (sb, cb) = beta.sin_cos();
+        Self::from_sin_cos(psi.sin_cos(), beta.sin_cos())
+    }
+
+    /// The frame from (sin psi_b, cos psi_b) and (sin beta, cos beta).
+    #[inline]
+    #[must_use]
+    pub fn from_sin_cos((sp, cp): (f64, f64), (sb, cb): (f64, f64)) -> Self {
         Self {
             e_r: Vec3::new(-cp, sp, 0.0),
             e_t: Vec3::new(sp, cp, 0.0),

@@ -17,6 +17,7 @@
 //!   psi = 180 deg), beta1s > 0 tilted to the left (low on the retreating side).
 
 use std::cell::RefCell;
+use std::sync::Arc;
 use std::f64::consts::{FRAC_PI_2, TAU};
 
 use super::blade::{BladeElements, BladeGeometry};
@@ -123,10 +124,11 @@ pub struct MainRotor {
 }
 
 /// What `MainRotor::prepare` derives from the radius alone.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 struct RadiusCache {
     radius_m: f64,
-    elements: BladeElements,
+    /// Shared with each evaluation's `Prepared` (a few kB: not copied per evaluation).
+    elements: Arc<BladeElements>,
     props: BladeProperties,
 }
 
@@ -301,36 +303,47 @@ impl MainRotor {
         )
     }
 
-    /// Cyclic + collective pitch of a blade at azimuth psi (rad), without twist.
+    /// Cyclic + collective pitch of a blade at azimuth psi (rad), without twist, given
+    /// (sin psi, cos psi) (used directly when there is no swashplate phase, the default).
     #[inline]
-    fn blade_pitch(&self, u: &RotorInputs, psi: f64, beta: f64) -> f64 {
-        let a = psi + self.config.swashplate_phase_rad;
-        u.theta0_rad + u.theta1c_rad * a.cos() + u.theta1s_rad * a.sin()
-            - self.config.delta3_tan * beta
+    pub(crate) fn blade_pitch(
+        &self,
+        u: &RotorInputs,
+        psi: f64,
+        (sp, cp): (f64, f64),
+        beta: f64,
+    ) -> f64 {
+        let d = self.config.swashplate_phase_rad;
+        let (sa, ca) = if d == 0.0 {
+            (sp, cp)
+        } else {
+            (psi + d).sin_cos()
+        };
+        u.theta0_rad + u.theta1c_rad * ca + u.theta1s_rad * sa - self.config.delta3_tan * beta
     }
 
     /// Element layout and blade mass properties at `radius_m` (already clamped), from the cache
     /// when the radius is the last one evaluated (bit-identical: the same function of the same
     /// inputs, the configuration being fixed at construction).
-    fn radius_dependent(&self, radius_m: f64) -> (BladeElements, BladeProperties) {
+    fn radius_dependent(&self, radius_m: f64) -> (Arc<BladeElements>, BladeProperties) {
         let mut cache = self.radius_cache.borrow_mut();
         if let Some(c) = cache.as_ref() {
             if c.radius_m.to_bits() == radius_m.to_bits() {
-                return (c.elements, c.props);
+                return (Arc::clone(&c.elements), c.props);
             }
         }
-        let elements = BladeElements::layout(
+        let elements = Arc::new(BladeElements::layout(
             self.config.elements_per_blade,
             self.hinge_m(),
             radius_m,
             self.config.tip_loss_factor,
             self.config.geometry,
             &self.blade,
-        );
+        ));
         let props = self.blade_properties(radius_m);
         *cache = Some(RadiusCache {
             radius_m,
-            elements,
+            elements: Arc::clone(&elements),
             props,
         });
         (elements, props)
@@ -365,6 +378,7 @@ impl MainRotor {
             hub,
             v_hub_h,
             omega_r: omega_norm * radius_m,
+            inv_radius_per_m: 1.0 / radius_m,
             air: ElementAir {
                 rho_kg_per_m3: u.rho_kg_per_m3,
                 speed_of_sound_m_per_s: u.speed_of_sound_m_per_s,
@@ -390,7 +404,7 @@ impl MainRotor {
     ) -> ElementResult {
         let el = &pre.elements;
         let s = el.s_m[i];
-        let lam = lambda0 + (el.r_m[i] / pre.radius_m) * lambda_harmonic;
+        let lam = lambda0 + el.r_m[i] * pre.inv_radius_per_m * lambda_harmonic;
         let v_i = pre.omega_r * lam;
         // The air moves down through the disk at v_i: relative to it the blade moves up.
         let v = vb0 + vb1 * s;
@@ -429,13 +443,13 @@ impl MainRotor {
     pub(crate) fn blade_velocity(
         pre: &Prepared,
         f: &BladeFrame,
-        beta: f64,
+        cos_beta: f64,
         beta_dot: f64,
     ) -> (Vec3, Vec3) {
         let e = pre.mass.hinge_m;
         let om = pre.hub.omega_rotor;
         let w = pre.hub.omega_h;
-        let cb = beta.cos();
+        let cb = cos_beta;
         let vb0 = pre.v_hub_h + w.cross(&(f.e_r * e)) + f.e_t * (om * e);
         let vb1 = w.cross(&f.e_b) + f.e_t * (om * cb) + f.e_n * beta_dot;
         (vb0, vb1)
@@ -460,15 +474,15 @@ impl MainRotor {
             psi: u.omega_rad_per_s,
             ..RotorState::default()
         };
-        for k in 0..4 {
+        let sc_psi = blade_azimuth_sin_cos(x.psi);
+        for (k, &(sp, cp)) in sc_psi.iter().enumerate() {
             let psi = x.psi + k as f64 * FRAC_PI_2;
             let beta = x.beta[k];
             let beta_dot = x.beta_dot[k];
-            let f = BladeFrame::new(psi, beta);
-            let (vb0, vb1) = Self::blade_velocity(&pre, &f, beta, beta_dot);
-            let tan_theta_b = self.blade_pitch(u, psi, beta).tan();
-            let (sp, cp) = psi.sin_cos();
             let sc_beta = beta.sin_cos();
+            let f = BladeFrame::from_sin_cos((sp, cp), sc_beta);
+            let (vb0, vb1) = Self::blade_velocity(&pre, &f, sc_beta.1, beta_dot);
+            let tan_theta_b = self.blade_pitch(u, psi, (sp, cp), beta).tan();
             let lam_h = x.lambda[1] * sp + x.lambda[2] * cp;
             let mut fb = Vec3::zeros();
             let mut mb = Vec3::zeros();
@@ -541,9 +555,7 @@ impl MainRotor {
         // Multi-blade coordinates.
         let om = u.omega_rad_per_s;
         let mut mbc = [0.0; 8];
-        for k in 0..4 {
-            let psi = x.psi + k as f64 * FRAC_PI_2;
-            let (sp, cp) = psi.sin_cos();
+        for (k, &(sp, cp)) in sc_psi.iter().enumerate() {
             let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
             let (b, bd) = (x.beta[k], x.beta_dot[k]);
             mbc[0] += b / 4.0;
@@ -590,6 +602,15 @@ impl MainRotor {
     }
 }
 
+/// (sin, cos) of the four blades' azimuths psi + k pi/2 from one sin_cos: a quarter turn swaps
+/// and negates them, exactly.
+#[inline]
+#[must_use]
+pub(crate) fn blade_azimuth_sin_cos(psi: f64) -> [(f64, f64); 4] {
+    let (s, c) = psi.sin_cos();
+    [(s, c), (c, -s), (-s, -c), (-c, s)]
+}
+
 /// Wrap an azimuth into [0, 2 pi).
 #[inline]
 #[must_use]
@@ -603,15 +624,17 @@ pub fn wrap_azimuth(psi: f64) -> f64 {
 }
 
 /// Per-instant data of an evaluation.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub(crate) struct Prepared {
     pub radius_m: f64,
     pub radius_clamped: bool,
-    pub elements: BladeElements,
+    pub elements: Arc<BladeElements>,
     pub mass: BladeMass,
     pub hub: HubMotion,
     pub v_hub_h: Vec3,
     pub omega_r: f64,
+    /// 1 / radius_m (the induced-velocity distribution is linear in r / R).
+    pub inv_radius_per_m: f64,
     pub air: ElementAir,
 }
 
