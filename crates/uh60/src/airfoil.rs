@@ -233,6 +233,7 @@ impl Airfoil {
 
     /// GenHel's section look-up: c_l at the transformed angle, c_d at the yawed-flow angle,
     /// table switch at |alpha| = `map.switch_deg`, DCDMR added to c_d.
+    #[inline(always)]
     #[must_use]
     pub fn coefficients(
         &self,

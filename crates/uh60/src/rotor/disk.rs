@@ -100,12 +100,12 @@ impl MainRotor {
                 samples.push(DiskSample {
                     psi_rad: psi,
                     r_over_r: pre.elements.r_m[i] / radius,
-                    inflow_angle_rad: r.loads.inflow_angle_rad(),
-                    alpha_rad: r.loads.alpha_rad,
-                    induced_drag_n_per_m: r.loads.lift_drag_n,
-                    profile_drag_n_per_m: r.loads.profile_drag_n,
-                    normal_force_n_per_m: r.loads.f_normal_n,
-                    mach: r.loads.mach,
+                    inflow_angle_rad: r.inflow_angle_rad(),
+                    alpha_rad: r.alpha_rad,
+                    induced_drag_n_per_m: r.lift_drag_n,
+                    profile_drag_n_per_m: r.profile_drag_n,
+                    normal_force_n_per_m: r.f_normal_n,
+                    mach: r.mach,
                 });
             }
         }

@@ -70,7 +70,7 @@ impl ElementLoads {
 }
 
 /// Smallest |cos gamma| used (GenHel divides the lift by it; pure radial flow would divide by 0).
-const COS_GAMMA_MIN: f64 = 0.05;
+pub(crate) const COS_GAMMA_MIN: f64 = 0.05;
 
 /// Loads on one element.
 #[inline]

@@ -17,16 +17,17 @@
 //!   psi = 180 deg), beta1s > 0 tilted to the left (low on the retreating side).
 
 use std::cell::RefCell;
-use std::sync::Arc;
 use std::f64::consts::{FRAC_PI_2, TAU};
+use std::sync::Arc;
 
 use super::blade::{BladeElements, BladeGeometry};
-use super::element::{element_loads, ElementAir, ElementSection, SectionModel};
+use super::element::{element_loads, ElementAir, ElementLoads, ElementSection, SectionModel};
 use super::flap::{
     blade_acceleration, flap_acceleration, inertial_hub_loads, BladeFrame, BladeMass, FlapStops,
     HubMotion,
 };
 use super::inflow::{DiskFlow, InflowForcing, PittPeters};
+use super::lanes::{element_loads4, neg, ElementSection4, F4, V4};
 use super::{RotorInputs, RotorOutput, RotorState};
 use crate::airfoil::RotorAirfoils;
 use crate::data::{self, DataError};
@@ -387,7 +388,9 @@ impl MainRotor {
     }
 
     /// Loads of one blade element at distance `s` from the hinge, given the blade's velocity
-    /// coefficients (the velocity of a blade point relative to the air is `vb0 + s vb1`).
+    /// coefficients (the velocity of a blade point relative to the air is `vb0 + s vb1`): the
+    /// one-blade form of the element loop of [`Self::evaluate`], for the disk sampler (whose
+    /// integrals `tests/rotor_disk.rs` checks against `evaluate`).
     #[inline]
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn element(
@@ -401,7 +404,7 @@ impl MainRotor {
         lambda_harmonic: f64,
         (sb, cb): (f64, f64),
         i: usize,
-    ) -> ElementResult {
+    ) -> ElementLoads {
         let el = &pre.elements;
         let s = el.s_m[i];
         let lam = lambda0 + el.r_m[i] * pre.inv_radius_per_m * lambda_harmonic;
@@ -419,7 +422,7 @@ impl MainRotor {
             lift_fraction: el.lift_fraction[i],
             w_sc1094r8: el.w_sc1094r8[i],
         };
-        let loads = element_loads(
+        element_loads(
             u_t,
             u_n,
             u_r,
@@ -427,14 +430,7 @@ impl MainRotor {
             &pre.air,
             self.config.section_model,
             &self.airfoils,
-        );
-        ElementResult {
-            loads,
-            s_m: s,
-            v_i,
-            u_t,
-            cos_beta: cb,
-        }
+        )
     }
 
     /// Velocity coefficients of blade points relative to the air (without induced velocity):
@@ -465,69 +461,113 @@ impl MainRotor {
         let mut m_total = Vec3::zeros();
         let mut f_aero = Vec3::zeros();
         let mut m_aero = Vec3::zeros();
-        let mut p_ind = 0.0;
-        let mut p_prof = 0.0;
-        let mut thrust_moment_s = 0.0;
-        let mut thrust_moment_c = 0.0;
         let mut stop_hit = false;
         let mut dx = RotorState {
             psi: u.omega_rad_per_s,
             ..RotorState::default()
         };
         let sc_psi = blade_azimuth_sin_cos(x.psi);
+        // Per-blade kinematics, then the element loop with the four blades in the lanes.
+        let mut frames = [BladeFrame::new(0.0, 0.0); 4];
+        let mut vb = [(Vec3::zeros(), Vec3::zeros()); 4];
+        let (mut tan_theta_b, mut lam_h, mut sb, mut cb) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
         for (k, &(sp, cp)) in sc_psi.iter().enumerate() {
             let psi = x.psi + k as f64 * FRAC_PI_2;
             let beta = x.beta[k];
-            let beta_dot = x.beta_dot[k];
             let sc_beta = beta.sin_cos();
-            let f = BladeFrame::from_sin_cos((sp, cp), sc_beta);
-            let (vb0, vb1) = Self::blade_velocity(&pre, &f, sc_beta.1, beta_dot);
-            let tan_theta_b = self.blade_pitch(u, psi, (sp, cp), beta).tan();
-            let lam_h = x.lambda[1] * sp + x.lambda[2] * cp;
-            let mut fb = Vec3::zeros();
-            let mut mb = Vec3::zeros();
-            let mut hinge_moment = 0.0;
-            for i in 0..n {
-                let r = self.element(
-                    &pre,
-                    &f,
-                    &vb0,
-                    &vb1,
-                    tan_theta_b,
-                    x.lambda[0],
-                    lam_h,
-                    sc_beta,
-                    i,
-                );
-                let l = &r.loads;
-                let fv = f.e_n * l.f_normal_n - f.e_t * l.f_drag_n + f.e_b * l.f_radial_n;
-                let pos = f.e_r * e + f.e_b * r.s_m;
-                fb += fv;
-                mb += pos.cross(&fv);
-                hinge_moment += r.s_m * l.f_normal_n;
-                p_ind += l.lift_normal_n * r.v_i * r.cos_beta;
-                p_prof += l.profile_drag_n * r.u_t;
-                // Disk loading harmonics: upward force times its in-plane arm.
-                let up = -fv.z;
-                let arm = e + r.s_m * r.cos_beta;
-                thrust_moment_s += up * arm * sp;
-                thrust_moment_c += up * arm * cp;
-            }
-            let acc = blade_acceleration(&f, beta, beta_dot, e, &pre.hub);
+            frames[k] = BladeFrame::from_sin_cos((sp, cp), sc_beta);
+            vb[k] = Self::blade_velocity(&pre, &frames[k], sc_beta.1, x.beta_dot[k]);
+            tan_theta_b[k] = self.blade_pitch(u, psi, (sp, cp), beta).tan();
+            lam_h[k] = x.lambda[1] * sp + x.lambda[2] * cp;
+            (sb[k], cb[k]) = sc_beta;
+        }
+        let lanes = |v: fn(&BladeFrame) -> Vec3| V4::from_blades(frames.each_ref().map(v));
+        let (e_r, e_t, e_b, e_n) = (
+            lanes(|f| f.e_r),
+            lanes(|f| f.e_t),
+            lanes(|f| f.e_b),
+            lanes(|f| f.e_n),
+        );
+        let vb0 = V4::from_blades(vb.map(|v| v.0));
+        let vb1 = V4::from_blades(vb.map(|v| v.1));
+        let (tan_theta_b, lam_h) = (F4::from(tan_theta_b), F4::from(lam_h));
+        let (sb, cb) = (F4::from(sb), F4::from(cb));
+        let sp = F4::from(sc_psi.map(|v| v.0));
+        let cp = F4::from(sc_psi.map(|v| v.1));
+        let e4 = F4::splat(e);
+        let hinge_arm = e_r.scale(e4);
+        let el = &*pre.elements;
+        let mut fb = V4::ZERO;
+        let mut mb = V4::ZERO;
+        let mut hinge_moment = F4::ZERO;
+        let (mut p_ind4, mut p_prof4) = (F4::ZERO, F4::ZERO);
+        let (mut tm_s, mut tm_c) = (F4::ZERO, F4::ZERO);
+        for i in 0..n {
+            let s = F4::splat(el.s_m[i]);
+            let lam = F4::splat(x.lambda[0]) + F4::splat(el.r_m[i] * pre.inv_radius_per_m) * lam_h;
+            let v_i = F4::splat(pre.omega_r) * lam;
+            // The air moves down through the disk at v_i: relative to it the blade moves up.
+            let v = vb0.add(&vb1.scale(s));
+            let u_t = v.dot(&e_t);
+            let u_n = v.dot(&e_n) + v_i * cb;
+            let u_r = v.dot(&e_b) + v_i * sb;
+            let tw = F4::splat(el.tan_twist[i]);
+            let sec = ElementSection4 {
+                // tan(theta_b + twist) by the addition theorem.
+                tan_theta: (tan_theta_b + tw) / (F4::ONE - tan_theta_b * tw),
+                chord_m: el.chord_m[i],
+                dr_m: el.dr_m[i],
+                lift_fraction: el.lift_fraction[i],
+                w_sc1094r8: el.w_sc1094r8[i],
+            };
+            let l = element_loads4(
+                u_t,
+                u_n,
+                u_r,
+                &sec,
+                &pre.air,
+                self.config.section_model,
+                &self.airfoils,
+            );
+            let fv = e_n
+                .scale(l.f_normal_n)
+                .sub(&e_t.scale(l.f_drag_n))
+                .add(&e_b.scale(l.f_radial_n));
+            let pos = hinge_arm.add(&e_b.scale(s));
+            fb = fb.add(&fv);
+            mb = mb.add(&pos.cross(&fv));
+            hinge_moment += s * l.f_normal_n;
+            p_ind4 += l.lift_normal_n * v_i * cb;
+            p_prof4 += l.profile_drag_n * u_t;
+            // Disk loading harmonics: upward force times its in-plane arm.
+            let up = neg(fv.z);
+            let arm = e4 + s * cb;
+            tm_s += up * arm * sp;
+            tm_c += up * arm * cp;
+        }
+        let hinge_moment = hinge_moment.to_array();
+        for k in 0..4 {
+            let (f, beta, beta_dot) = (&frames[k], x.beta[k], x.beta_dot[k]);
+            let acc = blade_acceleration(f, beta, beta_dot, e, &pre.hub);
             let (m_stop, hit) = self
                 .config
                 .flap_stops
                 .moment_nm(beta, beta_dot, pre.mass.i_kg_m2);
             stop_hit |= hit;
-            let beta_ddot = flap_acceleration(&f, &acc, &pre.mass, hinge_moment + m_stop);
-            let (fi, mi) = inertial_hub_loads(&f, &acc, &pre.mass, beta_ddot);
-            f_aero += fb;
-            m_aero += mb;
-            f_total += fb + fi;
-            m_total += mb + mi;
+            let beta_ddot = flap_acceleration(f, &acc, &pre.mass, hinge_moment[k] + m_stop);
+            let (fi, mi) = inertial_hub_loads(f, &acc, &pre.mass, beta_ddot);
+            let (fb_k, mb_k) = (fb.blade(k), mb.blade(k));
+            f_aero += fb_k;
+            m_aero += mb_k;
+            f_total += fb_k + fi;
+            m_total += mb_k + mi;
             dx.beta[k] = beta_dot;
             dx.beta_dot[k] = beta_ddot;
         }
+        let p_ind = p_ind4.reduce_add();
+        let p_prof = p_prof4.reduce_add();
+        let thrust_moment_s = tm_s.reduce_add();
+        let thrust_moment_c = tm_c.reduce_add();
 
         // Inflow.
         let r = pre.radius_m;
@@ -636,14 +676,4 @@ pub(crate) struct Prepared {
     /// 1 / radius_m (the induced-velocity distribution is linear in r / R).
     pub inv_radius_per_m: f64,
     pub air: ElementAir,
-}
-
-/// One element's loads with the kinematics the caller needs.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct ElementResult {
-    pub loads: super::element::ElementLoads,
-    pub s_m: f64,
-    pub v_i: f64,
-    pub u_t: f64,
-    pub cos_beta: f64,
 }

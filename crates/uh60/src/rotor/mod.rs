@@ -18,6 +18,7 @@ pub mod element;
 pub mod flap;
 pub mod inflow;
 pub mod isolated;
+mod lanes;
 mod main_rotor;
 
 pub use crate::morphing::BladeProperties;
