@@ -135,13 +135,16 @@ fn main() {
     let k = sub_step_count(H, dt);
     let t2 = Instant::now();
     for _ in 0..n {
+        // As the FMU steps: the first stage evaluated at the communication point, each later
+        // sub-step starting from the end evaluation of the one before (the controls are held).
         let mut elapsed = 0.0;
+        let mut first = vehicle.evaluate(&x, &controls, &env, &mut acc);
         for j in 0..k {
             let dt_j = if j + 1 == k { H - elapsed } else { dt };
-            let o = vehicle.step(&mut x, &controls, &env, &mut acc, dt_j);
-            std::hint::black_box(o.thrust_n);
+            first = vehicle.step_from(&mut x, &first, &controls, &env, &mut acc, dt_j);
             elapsed += dt_j;
         }
+        std::hint::black_box(first.outputs.thrust_n);
     }
     let lib_s = t2.elapsed().as_secs_f64();
     println!("flight {stop_s} s at h = {H} s: {n} communication steps, {k} sub-steps each (dt = {dt} s, last partial)");
