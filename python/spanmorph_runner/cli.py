@@ -53,8 +53,22 @@ def run_one(
     out = out_root / name
     out.mkdir(parents=True, exist_ok=True)
     work = out_root / ".work" / f"{name}-{os.getpid()}"
+    disk_job = None
+    if make_figures:
+        # The rotor-disk trims run in child processes beside the flight.
+        try:
+            disk_job = disk.DiskJob(
+                out, sc.airspeed_kt, (sc.initial_radius_ft, sc.target_radius_ft), disk.CLI
+            )
+        except disk.DiskError as e:
+            print(f"{name}: no rotor-disk figure: {e}", file=sys.stderr)
     t0 = time.perf_counter()
-    run = cosim.fly(system, name, work, stop_s, step_s, Progress(name, show_progress))
+    try:
+        run = cosim.fly(system, name, work, stop_s, step_s, Progress(name, show_progress))
+    except BaseException:
+        if disk_job is not None:
+            disk_job.cancel()
+        raise
     t_sim = time.perf_counter() - t0
     s = summary.summarise(run, sc)
     s["trim_end"] = summary.trim_table(cosim.trim_point(system, name, work, sc.target_radius_m))
@@ -66,15 +80,11 @@ def run_one(
     if make_figures:
         t2 = time.perf_counter()
         figures.run_figures(run, out, f"{name} ({sc.airspeed_kt:.0f} kt, {sc.compensator})")
-        try:
-            disk.disk_figure(
-                out,
-                sc.airspeed_kt,
-                (sc.initial_radius_ft, sc.target_radius_ft),
-                f"{name}: rotor disk at trim, {sc.airspeed_kt:.0f} kt",
-            )
-        except disk.DiskError as e:
-            print(f"{name}: no rotor-disk figure: {e}", file=sys.stderr)
+        if disk_job is not None:
+            try:
+                disk_job.finish(f"{name}: rotor disk at trim, {sc.airspeed_kt:.0f} kt")
+            except disk.DiskError as e:
+                print(f"{name}: no rotor-disk figure: {e}", file=sys.stderr)
         s["wall_s"]["figures"] = time.perf_counter() - t2
     output.write_json(s, out / "summary.json")
     return s
