@@ -363,9 +363,9 @@ pub fn linearize<M: FlightModel + ?Sized>(
     );
     let linear_orbit: Vec<[f64; 26]> = orbit.iter().map(to_linear_state).collect();
     let sticks = trim.inputs.sticks();
-    // Inputs of the perturbation: the six real inputs, then the six components of the
-    // hub-acceleration estimate (angular acceleration, specific force), treated as inputs so the
-    // acceleration loop can be closed below.
+    // Inputs of the perturbation: the six real inputs, then the seven components of the
+    // acceleration estimate the rotor takes (body angular acceleration, specific force, rotor-speed
+    // rate), treated as inputs so the acceleration loop can be closed below.
     let sf = acc.specific_force_body_m_per_s2;
     let wd = acc.omega_dot_body_rad_per_s2;
     let u_ref = [
@@ -381,16 +381,17 @@ pub fn linearize<M: FlightModel + ?Sized>(
         sf.x,
         sf.y,
         sf.z,
+        acc.rotor_omega_dot_rad_per_s2,
     ];
     let state_step = state_steps(&linear_orbit[0]);
     let input_step = [
-        0.1, 0.1, 0.1, 0.1, 0.1, 1e-3, 1e-3, 1e-3, 1e-3, 1e-2, 1e-2, 1e-2,
+        0.1, 0.1, 0.1, 0.1, 0.1, 1e-3, 1e-3, 1e-3, 1e-3, 1e-2, 1e-2, 1e-2, 1e-3,
     ];
     let n_y = OUTPUT_NAMES.len();
     let p = jacobian::Perturbation {
         state_step: &state_step,
         input_step: &input_step,
-        n_outputs: n_y + 6,
+        n_outputs: n_y + ACCELERATIONS,
         samples: orbit.len(),
     };
     let f =
@@ -407,12 +408,14 @@ pub fn linearize<M: FlightModel + ?Sized>(
             let a = HubAcceleration {
                 omega_dot_body_rad_per_s2: Vec3::new(u[6], u[7], u[8]),
                 specific_force_body_m_per_s2: Vec3::new(u[9], u[10], u[11]),
+                rotor_omega_dot_rad_per_s2: u[12],
             };
             let (dx, obs) = model.derivatives(&x, &inputs, &atm, &a);
             xd.copy_from_slice(&linear_derivative(&x, &dx));
             outputs(&x, &dx, &obs, atm.altitude_m, &mut y[..n_y]);
             y[n_y..n_y + 3].copy_from_slice(&obs.omega_dot_body_rad_per_s2);
-            y[n_y + 3..].copy_from_slice(&obs.specific_force_body_m_per_s2);
+            y[n_y + 3..n_y + 6].copy_from_slice(&obs.specific_force_body_m_per_s2);
+            y[n_y + 6] = dx.engine[OMEGA];
             Ok(())
         };
     let raw = jacobian::averaged(&p, &u_ref, |j, x| x.copy_from_slice(&linear_orbit[j]), f)?;
@@ -499,27 +502,44 @@ pub fn linearize<M: FlightModel + ?Sized>(
     })
 }
 
-/// Closes the hub-acceleration loop of the averaged Jacobians.
+/// Number of acceleration components the rotor takes as inputs and the evaluation implies:
+/// body angular acceleration (3), specific force at the CG (3), rotor-speed rate (1).
+const ACCELERATIONS: usize = 7;
+
+/// Closes the acceleration loop of the averaged Jacobians.
 ///
-/// The model takes a body-acceleration estimate `a` (angular acceleration, specific force) as an
-/// input and its evaluation implies one, `a_out = H_x x + H_u u + H_a a`; the simulation feeds
-/// `a_out` back (lagged by a step), so its dynamics are those of the fixed point
+/// The model takes an acceleration estimate `a` (body angular acceleration, specific force,
+/// rotor-speed rate) as an input and its evaluation implies one, `a_out = H_x x + H_u u + H_a a`
+/// (the last component is the state derivative `Omega_dot` itself); the simulation feeds `a_out`
+/// back (lagged by a fraction of a step), so its dynamics are those of the fixed point
 /// `a = (I - H_a)^-1 (H_x x + H_u u)`. With `xdot = F_x x + F_u u + F_a a` and
 /// `y = C_x x + D_u u + D_a a` this gives `A = F_x + F_a K_x`, `B = F_u + F_a K_u`,
 /// `C = C_x + D_a K_x`, `D = D_u + D_a K_u`, `K = (I - H_a)^-1 [H_x H_u]`. Without it the linear
-/// model would miss the rotor's response to the body's angular and linear acceleration.
+/// model would miss the rotor's response to the body's angular and linear acceleration and the
+/// blades' reaction to a change of rotor speed (`J_blades Omega_dot` about the shaft: a yaw
+/// moment on the airframe).
+///
+/// The lagged iteration of the simulation converges to this fixed point because the spectral
+/// radius of `H_a` is well below one: the hub-motion terms enter the flap accelerations, which act
+/// on the body only through the hub loads' blade-inertia part, a small fraction of the airframe's
+/// mass and inertia. The rotor-speed rate does not feed back on itself: the drive-train torque
+/// balance holds the rotor's aerodynamic torque and the inertia `J Omega_dot` apart, and the
+/// aerodynamic torque depends on the states, not on the flap accelerations, so the `Omega_dot`
+/// row of `H_a` vanishes and the loop is block triangular (`docs/trim_linearize.md` gives the
+/// figures).
 fn close_acceleration_loop(
     raw: &jacobian::Jacobians,
     n_y: usize,
 ) -> Result<jacobian::Jacobians, LtiError> {
-    let (n, m) = (raw.a.nrows(), 6);
-    let f_a = raw.b.columns(m, 6);
-    let d_a = raw.d.view((0, m), (n_y, 6));
-    let h_x = raw.c.rows(n_y, 6);
-    let h_u = raw.d.view((n_y, 0), (6, m));
-    let h_a = raw.d.view((n_y, m), (6, 6));
-    let i_minus = nalgebra::DMatrix::<f64>::identity(6, 6) - h_a;
-    let mut rhs = nalgebra::DMatrix::<f64>::zeros(6, n + m);
+    const NA: usize = ACCELERATIONS;
+    let (n, m) = (raw.a.nrows(), raw.b.ncols() - NA);
+    let f_a = raw.b.columns(m, NA);
+    let d_a = raw.d.view((0, m), (n_y, NA));
+    let h_x = raw.c.rows(n_y, NA);
+    let h_u = raw.d.view((n_y, 0), (NA, m));
+    let h_a = raw.d.view((n_y, m), (NA, NA));
+    let i_minus = nalgebra::DMatrix::<f64>::identity(NA, NA) - h_a;
+    let mut rhs = nalgebra::DMatrix::<f64>::zeros(NA, n + m);
     rhs.columns_mut(0, n).copy_from(&h_x);
     rhs.columns_mut(n, m).copy_from(&h_u);
     let k = i_minus

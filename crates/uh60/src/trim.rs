@@ -249,11 +249,17 @@ pub mod model {
         pub temperature_offset_k: f64,
     }
 
-    /// Body accelerations the rotor's hub-motion terms use; held at their steady values.
+    /// Accelerations the rotor takes as inputs: the body's (hub-motion terms of the flap
+    /// equations) and the rotor-speed rate (blade inertial loads, Pitt-Peters scale rate
+    /// `Omega_dot / Omega`). The trim holds them at their steady values; the linearisation
+    /// perturbs them and closes the loop with the values the evaluation implies.
     #[derive(Debug, Clone, Copy, PartialEq, Default)]
     pub struct HubAcceleration {
         pub omega_dot_body_rad_per_s2: Vec3,
         pub specific_force_body_m_per_s2: Vec3,
+        /// Rotor-speed rate, rad/s^2 (the state derivative `Omega_dot` of the same evaluation
+        /// once the loop is closed).
+        pub rotor_omega_dot_rad_per_s2: f64,
     }
 
     /// Quantities reported with a trim point (averaged over a revolution).
@@ -274,7 +280,8 @@ pub mod model {
         pub load_power_w: f64,
         /// The body accelerations this evaluation implies, in the form the model takes them back
         /// as [`HubAcceleration`]: angular acceleration (rad/s^2) and specific force at the CG
-        /// (m/s^2), body axes. Linearisation closes this loop (see `crate::linearize`).
+        /// (m/s^2), body axes. Linearisation closes this loop (see `crate::linearize`), with the
+        /// rotor-speed rate taken from the state derivative (`engine[OMEGA]`).
         pub omega_dot_body_rad_per_s2: [f64; 3],
         pub specific_force_body_m_per_s2: [f64; 3],
         /// True if the model clamped the radius input at any sample.
@@ -394,7 +401,8 @@ pub mod condition {
         Some(b)
     }
 
-    /// Steady hub accelerations: no angular acceleration; specific force = omega x V - g (body).
+    /// Steady hub accelerations: no angular acceleration; specific force = omega x V - g (body);
+    /// rotor speed constant (the periodic orbit freezes it, and at trim its rate is zero).
     pub fn steady_acceleration(body: &[f64; 12], g_m_per_s2: f64) -> HubAcceleration {
         let v = Vec3::new(body[U], body[V], body[W]);
         let w = Vec3::new(body[P], body[Q], body[R]);
@@ -404,6 +412,7 @@ pub mod condition {
         HubAcceleration {
             omega_dot_body_rad_per_s2: Vec3::zeros(),
             specific_force_body_m_per_s2: w.cross(&v) - g_body,
+            rotor_omega_dot_rad_per_s2: 0.0,
         }
     }
 }
@@ -1142,7 +1151,7 @@ mod vehicle_model {
             let acc = AccelEstimate {
                 omega_dot_body_rad_per_s2: acceleration.omega_dot_body_rad_per_s2,
                 specific_force_body_m_per_s2: acceleration.specific_force_body_m_per_s2,
-                rotor_omega_dot_rad_per_s2: 0.0,
+                rotor_omega_dot_rad_per_s2: acceleration.rotor_omega_dot_rad_per_s2,
             };
             let (dx, o) = Vehicle::derivatives(self, &to_vehicle(x), &u.to_controls(), &env, &acc);
             let observed = Observed {
