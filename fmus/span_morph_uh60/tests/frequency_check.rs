@@ -1,10 +1,15 @@
 //! Frequency check: the shipped FMU model's response to small stick doublets against the
 //! library's revolution-averaged linearisation about the same trim (40 kt and hover).
 //!
-//! Each stick in turn gets a doublet (+0.5 % for 0.5 s, then -0.5 % for 0.5 s) through the FMU.
-//! The FMU's response is taken as the difference from an unperturbed run restored from the same
-//! saved FMU state, so the trim's 4/rev content cancels exactly. The linear reference is an RK4
-//! simulation of the full 26-state `dx = A x + B u` with the same piecewise-constant input.
+//! Each stick in turn gets a doublet (+0.5 % for 0.5 s, then -0.5 % for 0.5 s) through the FMU,
+//! and, from the same saved FMU state, the mirrored doublet (-0.5 % then +0.5 %). The FMU's
+//! response is half the difference of the two runs: the trim's 4/rev content and every
+//! even-order term of the response cancel exactly, so what is compared is the FMU's linear part
+//! (plus third-order terms). The second-order part is not small on every axis: at 40 kt the
+//! rotor-speed response to +0.5 % and to -0.5 % pedal differ from their mean by 2.8 % of it (tail-rotor
+//! torque is not linear in its pitch), which a one-sided doublet would count as a linearisation
+//! error. The linear reference is an RK4 simulation of the full 26-state `dx = A x + B u` with the
+//! same piecewise-constant input.
 //! Compared: the revolution-averaged angular (or heave) acceleration over the first revolutions
 //! after the input, `(dx(t + T) - dx(t)) / T` with `T` one rotor revolution, and the rate
 //! response at the end of each half of the doublet, one revolution-average each.
@@ -33,8 +38,8 @@ struct Axis {
     state_row: usize,
 }
 
-/// The axes that agree to the tolerance at 40 kt and in hover.
-const AXES: [Axis; 5] = [
+/// The axes compared, at 40 kt and in hover.
+const AXES: [Axis; 6] = [
     Axis {
         name: "lateral -> p",
         input_vr: vr::STICK_LATERAL,
@@ -70,17 +75,14 @@ const AXES: [Axis; 5] = [
         output_vr: vr::BODY_V,
         state_row: 1,
     },
+    Axis {
+        name: "pedal -> r",
+        input_vr: vr::PEDAL,
+        input_col: 3,
+        output_vr: vr::BODY_R,
+        state_row: 5,
+    },
 ];
-
-/// Pedal to yaw rate: agrees to 3.6 % at 40 kt, differs by 8 to 10 % in hover (see
-/// [`pedal_doublet_in_hover_follows_the_linearisation`]).
-const PEDAL_TO_R: Axis = Axis {
-    name: "pedal -> r",
-    input_vr: vr::PEDAL,
-    input_col: 3,
-    output_vr: vr::BODY_R,
-    state_row: 5,
-};
 
 fn doublet(t_s: f64) -> f64 {
     if t_s < HALF_S {
@@ -139,14 +141,14 @@ fn linear_response(lin: &Linearization, col: usize, row: usize, n_steps: usize) 
     out
 }
 
-/// Runs the FMU from `saved` for `n_steps` with `input_vr` at `trim + doublet` (or at trim when
-/// `perturb` is false); returns the output at every step end.
+/// Runs the FMU from `saved` for `n_steps` with `input_vr` at `trim + sign * doublet`; returns the
+/// output at every step end.
 fn fmu_response(
     m: &mut SpanMorphUH60,
     log: &Logger,
     saved: &[u8],
     axis: &Axis,
-    perturb: bool,
+    sign: f64,
     n_steps: usize,
 ) -> Vec<f64> {
     m.restore_state(saved).unwrap();
@@ -154,7 +156,7 @@ fn fmu_response(
     let mut out = Vec::with_capacity(n_steps);
     for k in 0..n_steps {
         let t = k as f64 * H_S;
-        let u = if perturb { doublet(t) } else { 0.0 };
+        let u = sign * doublet(t);
         m.set_real(axis.input_vr, trim_value + u, log).unwrap();
         assert_eq!(m.do_step(t, H_S, log), StepOutcome::Complete, "t = {t}");
         out.push(m.get_real(axis.output_vr).unwrap());
@@ -173,28 +175,11 @@ fn stick_doublets_follow_the_linearisation_at_40_kt() {
     // The FMU's start value of trim.airspeed is 40 kt.
     let airspeed_m_per_s = Parameters::from_start_values().airspeed_m_per_s;
     check_doublets(airspeed_m_per_s, &AXES);
-    check_doublets(airspeed_m_per_s, &[PEDAL_TO_R]);
 }
 
 #[test]
 fn stick_doublets_follow_the_linearisation_in_hover() {
     check_doublets(0.0, &AXES);
-}
-
-/// Known disagreement, kept as a failing check rather than a wider tolerance. In hover the FMU's
-/// yaw acceleration per % pedal is 8.7 % (first revolution) above the linear model's, at 0.1 %,
-/// 0.5 % and 2 % doublets alike (so not a nonlinearity), while side velocity and rotor speed
-/// agree to 1 %. Probable cause (read from the code, not yet verified by a run): the
-/// time-stepping vehicle feeds the rotor the previous evaluation's rotor-speed rate
-/// (`uh60::vehicle::AccelEstimate`), which enters the blade inertial loads and so the rotor
-/// torque; the linearisation closes the acceleration loop for the body angular acceleration and
-/// specific force only and evaluates the vehicle through `FlightModel`, whose implementation
-/// holds the rotor-speed rate at zero. Pedal changes that rate by 1.1e-2 rad/s^2 per % in hover
-/// and 4.9e-3 at 40 kt, where the yaw excess is 3.6 %, about in proportion.
-#[test]
-#[ignore = "known disagreement: hover pedal -> r is 8-10 % above the linear model"]
-fn pedal_doublet_in_hover_follows_the_linearisation() {
-    check_doublets(0.0, &[PEDAL_TO_R]);
 }
 
 /// Trims library and FMU at `airspeed_m_per_s` (level, other parameters at their start values)
@@ -255,9 +240,13 @@ fn check_doublets(airspeed_m_per_s: f64, axes: &[Axis]) {
     // scale: the linear value for the accelerations, the axis's peak response for the rates.
     let mut failures = Vec::new();
     for axis in axes {
-        let base = fmu_response(&mut m, &log, &saved, axis, false, n_steps);
-        let pert = fmu_response(&mut m, &log, &saved, axis, true, n_steps);
-        let dy: Vec<f64> = pert.iter().zip(&base).map(|(a, b)| a - b).collect();
+        let plus = fmu_response(&mut m, &log, &saved, axis, 1.0, n_steps);
+        let minus = fmu_response(&mut m, &log, &saved, axis, -1.0, n_steps);
+        let dy: Vec<f64> = plus
+            .iter()
+            .zip(&minus)
+            .map(|(p, q)| 0.5 * (p - q))
+            .collect();
         let lx = linear_response(&lin, axis.input_col, axis.state_row, n_steps);
         let b_col = controls.b[(axis.state_row, axis.input_col)];
 
@@ -305,6 +294,7 @@ fn check_doublets(airspeed_m_per_s: f64, axes: &[Axis]) {
 
 /// "A few percent": the linear model is averaged over 12 azimuth samples of one revolution and
 /// is linear; the FMU resolves the 4/rev and is nonlinear at +-0.5 % of stick. Revolution
-/// averaging of the FMU's difference response removes most of the periodic content; what stays
-/// is the periodic-coefficient (LTP vs LTI) part and the second-order terms.
+/// averaging of the FMU's difference response removes most of the periodic content and the
+/// mirrored doublets the even-order terms; what stays is the periodic-coefficient (LTP vs LTI)
+/// part and the third-order terms.
 const TOLERANCE: f64 = 0.05;
