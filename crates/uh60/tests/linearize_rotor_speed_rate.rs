@@ -111,8 +111,8 @@ fn rev_accel(y: &[[f64; 2]], dt: f64) -> RevAccel {
 }
 
 /// 2 %: the linear model is time-invariant, averaged over 12 azimuth samples, while the simulation
-/// resolves the 4/rev; averaging over 36 samples instead moves these accelerations by up to 0.8 %
-/// (40 kt, pedal -> Omega, second revolution). With the rotor-speed rate held at zero in the
+/// resolves the 4/rev; averaging over 36 samples instead moves the 40 kt pedal -> Omega
+/// acceleration of the second revolution by 0.8 %. With the rotor-speed rate held at zero in the
 /// linearisation the pedal -> yaw acceleration was 8 % (hover) and 3.5 % (40 kt) off and the
 /// collective -> yaw acceleration had the wrong sign.
 const TOLERANCE: f64 = 0.02;

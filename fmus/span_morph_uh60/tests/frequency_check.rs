@@ -6,10 +6,11 @@
 //! response is half the difference of the two runs: the trim's 4/rev content and every
 //! even-order term of the response cancel exactly, so what is compared is the FMU's linear part
 //! (plus third-order terms). The second-order part is not small on every axis: at 40 kt the
-//! rotor-speed response to +0.5 % and to -0.5 % pedal differ from their mean by 2.8 % of it (tail-rotor
-//! torque is not linear in its pitch), which a one-sided doublet would count as a linearisation
-//! error. The linear reference is an RK4 simulation of the full 26-state `dx = A x + B u` with the
-//! same piecewise-constant input.
+//! mean rotor-speed acceleration over the first revolution after a +0.5 % and after a -0.5 % pedal
+//! step lie 2.8 % either side of their mean (likely the tail-rotor torque, which is not linear
+//! in its pitch; not isolated), which a one-sided doublet would count as a linearisation error.
+//! The linear reference is an RK4 simulation of the full 26-state `dx = A x + B u` with the same
+//! piecewise-constant input.
 //! Compared: the revolution-averaged angular (or heave) acceleration over the first revolutions
 //! after the input, `(dx(t + T) - dx(t)) / T` with `T` one rotor revolution, and the rate
 //! response at the end of each half of the doublet, one revolution-average each.
