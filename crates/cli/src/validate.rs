@@ -613,7 +613,7 @@ wake-curvature states (X, kc, ks) act exactly on it, the model has no wake curva
 Within 20 % on the dominant terms: L_p at 0 and 80 kt (-2 %, -5 %), M_q at 80 and 160 kt (-7 %,
 +2 %), M_dlon at 0, 80, 160 kt (+10, -5, -6 %), L_dlat at 0 kt (-17 %). Not within 20 %: M_q in
 hover (27 % larger damping), L_p at 160 kt (34 % smaller), L_dlat at 80 kt (-20.4 %, at the edge)
-and 160 kt (-47 %), and every yaw term: N_r 52-57 % smaller and N_dped 33-54 % smaller at all
+and 160 kt (-47 %), and every yaw term: N_r 58-63 % smaller and N_dped 24-50 % smaller at all
 three speeds. The yaw terms being low by a similar ratio points at the tail rotor's thrust
 derivatives (dT/dtheta and dT/dv: J-GenHel has its own tail-rotor model with a dynamic inflow
 state, fin q ratio and sidewash on the tail rotor) rather than the main rotor. The off-axis terms

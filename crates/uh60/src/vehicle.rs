@@ -12,9 +12,10 @@
 //! which depend on the loads the rotor itself produces. Solving that algebraic loop at every
 //! evaluation would cost a second rotor pass; GenHel instead feeds the previous evaluation's body
 //! accelerations. The pure `derivatives` therefore takes an [`AccelEstimate`] argument; `step`
-//! updates it from the end-of-step derivative; trim and linearisation pass the steady value
-//! (zero angular acceleration, 1 g specific force) so that their Jacobians are those of the
-//! quasi-steady model.
+//! updates it from each stage's derivative; the trim passes the steady value (zero angular
+//! acceleration, 1 g specific force, zero rotor-speed rate: exact at a trim point), and the
+//! linearisation closes the loop (`crate::linearize`: the body accelerations and the rotor-speed
+//! rate the rotor sees are those of the same evaluation).
 //!
 //! Mass: the gross weight includes the main-rotor blades; the rotor's hub loads carry the blade
 //! inertial and gravity loads (the contract of `crate::rotor`), so the 6-DOF body is the airframe
@@ -324,7 +325,7 @@ impl VehicleState {
 }
 
 /// Body accelerations the rotor's hub-motion terms need (GenHel uses the previous evaluation's);
-/// zero angular and 1 g specific force in steady flight (trim, linearisation).
+/// zero angular and 1 g specific force in steady flight (trim).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AccelEstimate {
     pub omega_dot_body_rad_per_s2: Vec3,
