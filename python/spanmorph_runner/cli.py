@@ -122,8 +122,12 @@ def _cmd_run(a) -> int:
 def _cmd_eigen(a) -> int:
     from spanmorph_runner import eigen
 
+    radii_ft = a.radii_ft or eigen.RADII_FT
     for v in a.airspeed_kt:
-        print(f"wrote {eigen.sweep(a.cli, a.out / 'eigen', v)}")
+        if a.loop in ("open", "both"):
+            print(f"wrote {eigen.sweep(a.cli, a.out / 'eigen', v, radii_ft)}")
+        if a.loop in ("closed", "both"):
+            print(f"wrote {eigen.closed_sweep(a.cli, a.out / 'eigen', v, radii_ft)}")
     return 0
 
 
@@ -160,9 +164,23 @@ def main(argv: list[str] | None = None) -> int:
     r.add_argument("--no-figures", action="store_true")
     r.add_argument("--progress", action="store_true", help="progress bar even when not a terminal")
     r.set_defaults(func=_cmd_run)
-    e = sub.add_parser("eigen", help="open-loop eigenvalues vs R_span -> results/eigen/")
+    e = sub.add_parser(
+        "eigen", help="open- and closed-loop eigenvalues vs R_span -> results/eigen/"
+    )
     e.add_argument("--cli", type=Path, default=ROOT / "target" / "release" / "spanmorph")
     e.add_argument("--airspeed-kt", type=float, nargs="+", default=[40.0, 0.0])
+    e.add_argument(
+        "--radii-ft",
+        type=float,
+        nargs="+",
+        help="rotor radii, ft (default: 22.8 24.0 25.4 26.8 28.4 30.0 31.5)",
+    )
+    e.add_argument(
+        "--loop",
+        choices=["open", "closed", "both"],
+        default="both",
+        help="open loop (spanmorph linearize), closed loop (spanmorph robustness) or both",
+    )
     e.set_defaults(func=_cmd_eigen)
     rep = sub.add_parser("report", help="write docs/results.md from results/")
     rep.add_argument("--doc", type=Path, default=ROOT / "docs" / "results.md")
