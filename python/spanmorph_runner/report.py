@@ -47,6 +47,19 @@ DIRECT = {
     "cruise40-extend-60s-pii": (1.88, 79.0),
 }
 
+# The closed-loop analysis' nominal radius (spanmorph_runner.eigen.NOMINAL_RADIUS_FT).
+EIGEN_NOMINAL_FT = 26.8
+# A designed root counts as held when some pole stays this close to it at every radius, 1/s:
+# a tenth of the spacing of the closest designed roots (-0.4 and -0.5).
+EIGEN_HELD_PER_S = 0.01
+# Designed slow closed-loop roots (docs/controller.md, "Default models and the closed loop"):
+# the report says how far the nearest pole is from each at the worst radius.
+EIGEN_DESIGNED_ROOTS = {
+    -0.1: "heave PII root",
+    -0.4: "outer loop, double",
+    -0.75: "roll and pitch error roots, double",
+}
+
 NOTES = [
     "Notes on the disagreements:",
     "",
@@ -89,6 +102,122 @@ def _check(rows: list, what: str, ok: bool | None, observed: str, cause: str = "
 
 def _delta(s: dict, key: str) -> float:
     return s["trim_end"][key] - s["trim_start"][key]
+
+
+def _eigen_json(folder: Path, loop: str, cond: str) -> dict | None:
+    p = folder / f"{loop}_loop_eigenvalues_{cond}.json"
+    return json.loads(p.read_text()) if p.is_file() else None
+
+
+def _nearest_distance(root: float, poles: list) -> float:
+    return float(np.min(np.abs(np.asarray([complex(re, im) for re, im in poles]) - root)))
+
+
+def _cell(row: dict | None, key: str, fmt: str) -> str:
+    return "n/a" if row is None or row.get(key) is None else format(row[key], fmt)
+
+
+def _condition_label(cond: str) -> str:
+    return cond.replace("kt", " kt")
+
+
+def _eigen_table(cond: str, o: dict | None, c: dict | None) -> list[str]:
+    rows: dict[float, dict] = {}
+    for doc, loop in ((o, "open"), (c, "closed")):
+        for r in (doc or {}).get("table", []):
+            rows.setdefault(r["radius_ft"], {})[loop] = r
+    lines = [
+        f"{_condition_label(cond)}: largest real part (1/s) and least damping ratio "
+        "(of every closed-loop pole; of those below 1 rad/s) per radius.",
+        "",
+        "| R_span, ft | open loop: max real | closed loop: max real | closed: least damping "
+        "| closed: least damping, below 1 rad/s |",
+        "|---|---|---|---|---|",
+    ]
+    for r, t in sorted(rows.items()):
+        op, cl = t.get("open"), t.get("closed")
+        lines.append(
+            f"| {r:.1f} | {_cell(op, 'max_real_per_s', '+.4f')} "
+            f"| {_cell(cl, 'max_real_per_s', '+.4f')} | {_cell(cl, 'min_damping_ratio', '.2f')} "
+            f"| {_cell(cl, 'min_damping_ratio_low_frequency', '.2f')} |"
+        )
+    return lines + [""]
+
+
+def _eigen_finding(cond: str, o: dict | None, c: dict) -> str:
+    """What the closed-loop numbers show, read from them (not written in advance)."""
+    worst = max(c["table"], key=lambda r: r["max_real_per_s"])
+    label = _condition_label(cond)
+    if worst["max_real_per_s"] < 0.0:
+        text = (
+            f"{label}: every closed-loop eigenvalue has a negative real part at every radius "
+            f"(largest {worst['max_real_per_s']:+.4f} 1/s, at {worst['radius_ft']:.1f} ft)"
+        )
+    else:
+        text = (
+            f"{label}: **an unstable closed-loop root**, {worst['max_real_per_s']:+.4f} 1/s at "
+            f"{worst['radius_ft']:.1f} ft"
+        )
+    moves = {
+        root: max(_nearest_distance(root, p) for p in c["eigenvalues"].values())
+        for root in EIGEN_DESIGNED_ROOTS
+    }
+    for root, d in moves.items():
+        what = EIGEN_DESIGNED_ROOTS[root]
+        if d < EIGEN_HELD_PER_S:
+            text += f"; a pole stays within {d:.2g} 1/s of the designed {root} ({what})"
+        else:
+            text += (
+                f"; the designed {root} ({what}) moves: the nearest pole is up to {d:.2f} 1/s away"
+            )
+    lo = min(c["table"], key=lambda r: r["min_damping_ratio_low_frequency"])
+    hi = max(c["table"], key=lambda r: r["min_damping_ratio_low_frequency"])
+    text += (
+        f"; the least damping ratio below 1 rad/s is {hi['min_damping_ratio_low_frequency']:.2f} "
+        f"at {hi['radius_ft']:.1f} ft and {lo['min_damping_ratio_low_frequency']:.2f} at "
+        f"{lo['radius_ft']:.1f} ft"
+    )
+    open_re = [r["max_real_per_s"] for r in (o or {}).get("table", [])]
+    if open_re and min(open_re) > 0.0:
+        text += (
+            "; the open-loop vehicle is unstable at every radius (largest real part "
+            f"{min(open_re):+.3f} to {max(open_re):+.3f} 1/s)"
+        )
+    return text + "."
+
+
+def _eigen_section(folder: Path, fig_dir: Path) -> list[str]:
+    """Open- and closed-loop figures per condition, the per-radius table, what they show."""
+    lines = ["## Eigenvalues vs R_span", ""]
+    conds = sorted(
+        {p.stem.rsplit("_", 1)[1] for p in folder.glob("*_loop_eigenvalues_*.json")},
+        key=lambda c: (c == "hover", c),
+    )
+    if not conds:
+        return lines + ["Not computed: run `python -m spanmorph_runner eigen` first.", ""]
+    lines += [
+        "Written by `python -m spanmorph_runner eigen`. Open loop: the vehicle trimmed and",
+        "linearised by `spanmorph linearize` at each radius (eigenvalues of the full A matrix).",
+        "Closed loop: `spanmorph robustness`, the controller with the gains and options the",
+        "controller FMU ships (outer loop on, PII heave) built on the reduced model at",
+        f"{EIGEN_NOMINAL_FT} ft (the radius of the FMU's inversion models) and closed around the",
+        "reduced (8-state) vehicle model linearised at each radius. That analysis is linear and",
+        "leaves out what the reduced plant has no state for: rotor speed (the governor) and",
+        "heading (the heading hold, `yaw.headingGain`), so its yaw axis is the pure PI.",
+        "",
+    ]
+    findings = []
+    for cond in conds:
+        o, c = _eigen_json(folder, "open", cond), _eigen_json(folder, "closed", cond)
+        for loop in ("open", "closed"):
+            png = folder / f"{loop}_loop_eigenvalues_{cond}.png"
+            if png.is_file():
+                shutil.copyfile(png, fig_dir / png.name)
+                lines += [f"![{png.stem}](results/{png.name})", ""]
+        lines += _eigen_table(cond, o, c)
+        if c:
+            findings.append(_eigen_finding(cond, o, c))
+    return lines + [x for f in findings for x in (f, "")]
 
 
 def write_report(results: Path, doc: Path, ssp: Path) -> Path:
@@ -177,25 +306,7 @@ def write_report(results: Path, doc: Path, ssp: Path) -> Path:
         figures.altitude_overlay(fig_dir / file, curves, title)
         lines += [f"![{title}](results/{file})", ""]
 
-    eig = sorted((results / "eigen").glob("open_loop_eigenvalues_*.png"))
-    if eig:
-        lines += [
-            "## Eigenvalues vs R_span",
-            "",
-            "Open loop: the vehicle trimmed and linearised by `spanmorph linearize` at 22.8, 24.0,",
-            "25.4, 26.8, 28.4, 30.0 and 31.5 ft (eigenvalues of the full A matrix).",
-            "",
-        ]
-        for p in eig:
-            shutil.copyfile(p, fig_dir / p.name)
-            lines += [f"![{p.stem}](results/{p.name})", ""]
-    lines += [
-        "Closed loop vs R_span: not computed by the runner; the controller's `closed_loop`",
-        "example closes the nominal-model controller around plants linearised at 22.8 to",
-        '31.5 ft (`docs/controller.md`, "Default models and the closed loop on the',
-        'vehicle"): the slow closed-loop poles stay near -0.1 1/s at every radius.',
-        "",
-    ]
+    lines += _eigen_section(results / "eigen", fig_dir)
     have = [k for k in DIRECT if k in runs]
     if have:
         lines += [
