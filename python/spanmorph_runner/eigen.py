@@ -46,6 +46,10 @@ def condition_name(airspeed_kt: float) -> str:
     return "hover" if airspeed_kt == 0 else f"{airspeed_kt:.0f}kt"
 
 
+def condition_label(airspeed_kt: float) -> str:
+    return "hover" if airspeed_kt == 0 else f"{airspeed_kt:.0f} kt"
+
+
 def _require(cli: Path) -> None:
     if not cli.is_file():
         raise EigenError(f"{cli} missing: `cargo build --release -p spanmorph-cli`")
@@ -193,7 +197,7 @@ def sweep(cli: Path, out: Path, airspeed_kt: float, radii_ft: list[float] = RADI
         out,
         f"open_loop_eigenvalues_{condition_name(airspeed_kt)}",
         data,
-        f"Open-loop eigenvalues vs R_span, {airspeed_kt:.0f} kt",
+        f"Open-loop eigenvalues vs R_span, {condition_label(airspeed_kt)}",
         {"system": "open loop, full vehicle model", "airspeed_kt": airspeed_kt},
     )
 
@@ -208,7 +212,7 @@ def closed_sweep(
         out,
         f"closed_loop_eigenvalues_{condition_name(airspeed_kt)}",
         data,
-        f"Closed-loop eigenvalues vs R_span, {airspeed_kt:.0f} kt "
+        f"Closed-loop eigenvalues vs R_span, {condition_label(airspeed_kt)} "
         f"(controller on the {NOMINAL_RADIUS_FT} ft model)",
         {
             "system": "closed loop, default controller around the reduced vehicle model",
