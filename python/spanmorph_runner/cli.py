@@ -1,4 +1,4 @@
-"""Command line: `python -m spanmorph_runner run <scenario> | run --all | list | report`."""
+"""Command line: `python -m spanmorph_runner run <scenario> | run --all | list | eigen | report`."""
 
 from __future__ import annotations
 
