@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from spanmorph_runner import figures
+from spanmorph_runner.eigen import NOMINAL_RADIUS_FT
 from spanmorph_runner.output import read_csv
 from spanmorph_runner.units import DEG_PER_RAD
 
@@ -47,8 +48,6 @@ DIRECT = {
     "cruise40-extend-60s-pii": (1.88, 79.0),
 }
 
-# The closed-loop analysis' nominal radius (spanmorph_runner.eigen.NOMINAL_RADIUS_FT).
-EIGEN_NOMINAL_FT = 26.8
 # A designed root counts as held when some pole stays this close to it at every radius, 1/s:
 # a tenth of the spacing of the closest designed roots (-0.4 and -0.5).
 EIGEN_HELD_PER_S = 0.01
@@ -170,13 +169,14 @@ def _eigen_finding(cond: str, o: dict | None, c: dict) -> str:
             text += (
                 f"; the designed {root} ({what}) moves: the nearest pole is up to {d:.2f} 1/s away"
             )
-    lo = min(c["table"], key=lambda r: r["min_damping_ratio_low_frequency"])
-    hi = max(c["table"], key=lambda r: r["min_damping_ratio_low_frequency"])
-    text += (
-        f"; the least damping ratio below 1 rad/s is {hi['min_damping_ratio_low_frequency']:.2f} "
-        f"at {hi['radius_ft']:.1f} ft and {lo['min_damping_ratio_low_frequency']:.2f} at "
-        f"{lo['radius_ft']:.1f} ft"
-    )
+    key = "min_damping_ratio_low_frequency"
+    damped = [r for r in c["table"] if r[key] is not None]
+    if damped:
+        lo, hi = min(damped, key=lambda r: r[key]), max(damped, key=lambda r: r[key])
+        text += (
+            f"; the least damping ratio below 1 rad/s is {hi[key]:.2f} at {hi['radius_ft']:.1f} "
+            f"ft and {lo[key]:.2f} at {lo['radius_ft']:.1f} ft"
+        )
     open_re = [r["max_real_per_s"] for r in (o or {}).get("table", [])]
     if open_re and min(open_re) > 0.0:
         text += (
@@ -200,7 +200,7 @@ def _eigen_section(folder: Path, fig_dir: Path) -> list[str]:
         "linearised by `spanmorph linearize` at each radius (eigenvalues of the full A matrix).",
         "Closed loop: `spanmorph robustness`, the controller with the gains and options the",
         "controller FMU ships (outer loop on, PII heave) built on the reduced model at",
-        f"{EIGEN_NOMINAL_FT} ft (the radius of the FMU's inversion models) and closed around the",
+        f"{NOMINAL_RADIUS_FT} ft (the radius of the FMU's inversion models) and closed around the",
         "reduced (8-state) vehicle model linearised at each radius. That analysis is linear and",
         "leaves out what the reduced plant has no state for: rotor speed (the governor) and",
         "heading (the heading hold, `yaw.headingGain`), so its yaw axis is the pure PI.",
