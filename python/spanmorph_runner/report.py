@@ -71,7 +71,7 @@ NOTES = [
     "  -2.3, -2.7 deg at 26.8, 30.5, 31.5 ft; share of tip samples below zero 0.31, 0.94, 1.00).",
     "  The rise is 4 % of the fall because the larger disk keeps cutting the induced velocity",
     "  (induced power 788 -> 559 hp) faster than the washed-out tips lose lift; the closed loop",
-    "  follows the trims (the 0.04 deg rise in the row above). How large the study's rise is",
+    "  follows the trims (the 0.04 deg rise in the table above). How large the study's rise is",
     "  depends on its tip twist and airfoil data at the extended span, which the study does not",
     "  give; nothing is tuned here.",
     "- *Heading within 1 deg*: with the paper's pure PI on yaw-rate error the heading ended 0.7",
