@@ -55,29 +55,25 @@ def _require(cli: Path) -> None:
         raise EigenError(f"{cli} missing: `cargo build --release -p spanmorph-cli`")
 
 
-def open_loop(cli: Path, airspeed_kt: float, radius_ft: float) -> np.ndarray:
+def _run(cli: Path, args: list[str], what: str) -> None:
+    """Runs `spanmorph <args>`; a failure raises EigenError naming `what` and the reason."""
     _require(cli)
+    proc = subprocess.run(
+        [str(cli), *args], capture_output=True, text=True, timeout=SUBPROCESS_TIMEOUT_S
+    )
+    if proc.returncode != 0:
+        raise EigenError(f"{what}: {proc.stderr.strip()}")
+
+
+def open_loop(cli: Path, airspeed_kt: float, radius_ft: float) -> np.ndarray:
     with tempfile.TemporaryDirectory() as tmp:
         prefix = Path(tmp) / "lin"
-        proc = subprocess.run(
-            [
-                str(cli),
-                "linearize",
-                "--airspeed-kt",
-                str(airspeed_kt),
-                "--radius-ft",
-                str(radius_ft),
-                "--out",
-                str(prefix),
-            ],
-            capture_output=True,
-            text=True,
-            timeout=SUBPROCESS_TIMEOUT_S,
+        _run(
+            cli,
+            ["linearize", "--airspeed-kt", str(airspeed_kt), "--radius-ft", str(radius_ft)]
+            + ["--out", str(prefix)],
+            f"linearize at {radius_ft} ft, {airspeed_kt} kt",
         )
-        if proc.returncode != 0:
-            raise EigenError(
-                f"linearize at {radius_ft} ft, {airspeed_kt} kt: {proc.stderr.strip()}"
-            )
         a = np.asarray(json.loads(Path(f"{prefix}_full.json").read_text())["a"], dtype=float)
     return np.linalg.eigvals(a)
 
@@ -95,12 +91,11 @@ def read_robustness_csv(path: Path) -> dict[str, dict[float, np.ndarray]]:
 
 def closed_loop(cli: Path, airspeed_kt: float, radii_ft: list[float]) -> dict[float, np.ndarray]:
     """Closed-loop eigenvalues at each radius, from one `spanmorph robustness` run."""
-    _require(cli)
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "robustness.csv"
-        proc = subprocess.run(
+        _run(
+            cli,
             [
-                str(cli),
                 "robustness",
                 "--airspeed-kt",
                 str(airspeed_kt),
@@ -113,12 +108,8 @@ def closed_loop(cli: Path, airspeed_kt: float, radii_ft: list[float]) -> dict[fl
                 "--csv",
                 str(path),
             ],
-            capture_output=True,
-            text=True,
-            timeout=SUBPROCESS_TIMEOUT_S,
+            f"robustness at {airspeed_kt} kt",
         )
-        if proc.returncode != 0:
-            raise EigenError(f"robustness at {airspeed_kt} kt: {proc.stderr.strip()}")
         closed = read_robustness_csv(path).get("closed", {})
     missing = [r for r in radii_ft if r not in closed]
     if missing:
