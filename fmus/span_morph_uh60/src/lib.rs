@@ -122,10 +122,12 @@ impl<R: Plant> Uh60Fmu<R> {
         Ok(f(cell.as_ref().expect("just filled")))
     }
 
-    fn published(&self) -> Result<outputs::Published, ModelError> {
+    /// `f` of the published outputs (by reference: a master reads tens of values per step, and a
+    /// copy of the whole set per value was most of fmi2GetReal's cost).
+    fn with_published<T>(&self, f: impl FnOnce(&outputs::Published) -> T) -> Result<T, ModelError> {
         match &self.run {
-            Some(run) => Ok(run.running.published),
-            None => self.with_prepared(|p| p.running.published),
+            Some(run) => Ok(f(&run.running.published)),
+            None => self.with_prepared(|p| f(&p.running.published)),
         }
     }
 }
@@ -149,15 +151,15 @@ impl<R: Plant> Model for Uh60Fmu<R> {
     }
 
     fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
-        if let Some(v) = self
-            .params
+        // Outputs first: one contiguous range of value references, the reads of every step.
+        if outputs::is_real_output(vr) {
+            if let Some(v) = self.with_published(|p| p.real(vr))? {
+                return Ok(v);
+            }
+        }
+        self.params
             .get_real(vr)
             .or_else(|| self.inputs.get_real(vr))
-        {
-            return Ok(v);
-        }
-        self.published()?
-            .real(vr)
             .ok_or_else(|| ModelError::Error(format!("no Real variable with value reference {vr}")))
     }
 
@@ -170,7 +172,7 @@ impl<R: Plant> Model for Uh60Fmu<R> {
 
     fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
         match vr {
-            vr::TRIM_ITERATIONS => Ok(self.published()?.trim_iterations),
+            vr::TRIM_ITERATIONS => self.with_published(|p| p.trim_iterations),
             other => Err(format!("no Integer variable with value reference {other}").into()),
         }
     }
@@ -179,9 +181,9 @@ impl<R: Plant> Model for Uh60Fmu<R> {
         match vr {
             vr::TRIM_ENABLED => Ok(self.params.trim_enabled),
             vr::ENGINE_ENABLED => Ok(self.params.engine_enabled),
-            vr::TRIM_CONVERGED => Ok(self.published()?.trim_converged),
-            vr::ROTOR_RADIUS_CLAMPED => Ok(self.published()?.radius_clamped),
-            vr::ROTOR_FLAP_STOP_HIT => Ok(self.published()?.flap_stop_hit),
+            vr::TRIM_CONVERGED => self.with_published(|p| p.trim_converged),
+            vr::ROTOR_RADIUS_CLAMPED => self.with_published(|p| p.radius_clamped),
+            vr::ROTOR_FLAP_STOP_HIT => self.with_published(|p| p.flap_stop_hit),
             other => Err(format!("no Boolean variable with value reference {other}").into()),
         }
     }

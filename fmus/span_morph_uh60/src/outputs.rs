@@ -12,6 +12,12 @@ pub const FIRST_REAL_OUTPUT: u32 = vr::BODY_U;
 /// Number of Real outputs.
 pub const N_REAL_OUTPUTS: usize = (vr::TRIM_RESIDUAL - FIRST_REAL_OUTPUT + 1) as usize;
 
+/// Whether `vr` is one of the Real outputs (their value references are contiguous).
+#[must_use]
+pub fn is_real_output(vr: u32) -> bool {
+    (FIRST_REAL_OUTPUT..=vr::TRIM_RESIDUAL).contains(&vr)
+}
+
 /// Every output value at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Published {
