@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 PYTHON_DIR = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(PYTHON_DIR))
@@ -14,7 +15,12 @@ from spanmorph_runner import output  # noqa: E402
 from spanmorph_runner.cosim import Column, RunResult  # noqa: E402
 
 
-def test_csv_reads_back_every_bit(tmp_path: Path) -> None:
+@pytest.mark.parametrize("writer", ["polars", "numpy"])
+def test_csv_reads_back_every_bit(tmp_path: Path, writer: str, monkeypatch) -> None:
+    if writer == "numpy":
+        monkeypatch.setattr(output, "_polars", lambda: None)
+    elif output._polars() is None:
+        pytest.skip("polars does not run on this processor")
     rng = np.random.default_rng(7)
     n = 500
     # Values across the range a flight produces: tiny rates, large positions, negative zero,
