@@ -581,12 +581,10 @@ with C_T = 0.00579 (16,359 lbf, Omega R = 221 m/s), sigma = 0.082, the SC1095 ta
 M 0.48 (a = 7.0 /rad, zero-lift angle -0.4 deg) and kappa = 1.15 gives 8.4 deg at 0.75 R
 (x_seg 0.70, twist -8.85 deg): 17.2 deg at the root. The model (16.0 deg) is 1.2 deg below this
 estimate; GENHEL via J-GenHel's map (19.05 deg) is 1.9 deg above it (TM-85890's rigging, 6 deg
-above, looks referenced to another zero than the twist zero). Likely causes on the model's side,
-not confirmed: (a) the model uses the SC1094R8 tables between 0.47 and 0.85 R (c_l 0.093 higher
-than SC1095 at the same angle at M 0.5, about 0.8 deg of zero-lift shift over that band), where
-GenHel / J-GenHel use SC1095 on every segment; (b) the hover inflow: the model's induced power at
-1 kt (1164 hp) equals ideal momentum theory for 16,400 lb (kappa = 1.0), so the inflow, and with
-it 1.5 lambda, is lower than a kappa of 1.1-1.15 would give (about 0.7 deg). Reproducer:
+above, is referenced to the linear-twist line at the hinge, 3.19 deg above the table's zero).
+Measured breakdown in `crates/uh60/docs/rotor.md`, "Collective against GENHEL": J-GenHel's own
+rigid rotor needs 16.4 deg (the model 16.0: SC1094R8 -0.4 deg), its dynamic twist adds 1.1 deg,
+1.5-1.6 deg lie between GENHEL and J-GenHel; no defect in the model. Reproducer:
 `spanmorph --config genhel16400 trim --airspeed-kt 1 --altitude-ft 0 --radius-ft 26.83`.
 
 Longitudinal stick (-5 to -14 %): about 3 % of it follows from the collective offset through the
