@@ -69,7 +69,8 @@ fn tm85890_rigging_is_referenced_to_the_linear_twist_at_the_hinge() {
 
 #[test]
 fn hover_thrust_at_the_pitch_of_an_independent_jgenhel_formula_calculation() {
-    // An independent hover calculation with J-GenHel's element formulas (GenHel.jl: alpha_y,
+    // An independent hover calculation (`collective_jgenhel_hover.py` beside this file, not the
+    // model's code) with J-GenHel's element formulas (GenHel.jl: alpha_y,
     // the (alpha, Mach) SC1095 / SC1094R8 tables, twist at x_seg = (r - e)/R, uniform
     // lambda0 = sqrt(C_T/2), coning from the flap-moment balance), with the model's element
     // count (20), airfoil layout, tip loss 0.97, chord 1.73 ft and ISA sea-level air, gives
