@@ -69,7 +69,7 @@ fn tm85890_rigging_is_referenced_to_the_linear_twist_at_the_hinge() {
 
 #[test]
 fn hover_thrust_at_the_pitch_of_an_independent_jgenhel_formula_calculation() {
-    // An independent hover calculation (`collective_jgenhel_hover.py` beside this file, not the
+    // An independent hover calculation (`python/validation/collective_jgenhel_hover.py`, not the
     // model's code) with J-GenHel's element formulas (GenHel.jl: alpha_y,
     // the (alpha, Mach) SC1095 / SC1094R8 tables, twist at x_seg = (r - e)/R, uniform
     // lambda0 = sqrt(C_T/2), coning from the flap-moment balance), with the model's element
