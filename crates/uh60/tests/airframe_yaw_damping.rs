@@ -243,6 +243,11 @@ fn pedal_gearing_is_jgenhel_mixer_chain() {
 fn yaw_derivatives_breakdown() {
     let cfg = VehicleConfig::genhel_16000();
     let v = Vehicle::new(&cfg).unwrap();
+    // Rotor speed held (J-GenHel has no rotor-speed state and feeds its rotor Omega_dot = 0):
+    // the same trim linearised without the rotor-speed-rate reaction.
+    let mut cfg_held_rpm = cfg;
+    cfg_held_rpm.components.engine = false;
+    let v_held_rpm = Vehicle::new(&cfg_held_rpm).unwrap();
     let x_tr = -(HUB_FS_IN - CG_FS_IN) * IN_TO_M;
     let z_tr = -(HUB_WL_IN - CG_WL_IN) * IN_TO_M;
     let (ixx, izz, ixz) = (cfg.ixx_kg_m2, cfg.izz_kg_m2, cfg.ixz_kg_m2);
@@ -253,7 +258,7 @@ fn yaw_derivatives_breakdown() {
     println!(
         "kt | dT/dr model, closed, held N s | dT/dped model, closed, held N/% | lambda_i | \
          rdot/r: TR, fin, MR, fus, total(eval), reduced | N_ped: TR(eval), reduced | \
-         held-inflow N_r, N_ped"
+         rotor speed held N_r, N_ped | + TR inflow held N_r, N_ped"
     );
     for (kt, t) in trims(&v) {
         let x = t.vehicle_state();
@@ -362,13 +367,22 @@ fn yaw_derivatives_breakdown() {
             .polar_inertia_kg_m2(GENHEL_RADIUS_FT * FT_TO_M);
         let b = &red.input_group("controls").unwrap().b;
         let n_ped = b[(red.state_index("r").unwrap(), 3)];
-        // J-GenHel-like: the tail rotor's thrust derivative with its inflow held, the rest as is.
-        let n_r_held = n_r + tr_r * (held_dr / dt_dr - 1.0);
-        let n_ped_held = n_ped + tr_ped * (held_dped / dt_dped - 1.0);
+        let lin_rpm = linearize(&v_held_rpm, &t, &LinearizeOptions::default()).unwrap();
+        let red_rpm = &lin_rpm.reduced;
+        let n_r_rpm = red_rpm.a_by_name("r", "r").unwrap();
+        let n_ped_rpm =
+            red_rpm.input_group("controls").unwrap().b[(red_rpm.state_index("r").unwrap(), 3)];
+        // J-GenHel-like: rotor speed held and the tail rotor's thrust derivative with its inflow
+        // held; the extra tail-rotor moment scaled as the reduction scales the evaluation's yaw
+        // acceleration (the blades' yaw inertia joins the airframe's).
+        let k = n_r_rpm / tot_r;
+        let n_r_held = n_r_rpm + k * tr_r * (held_dr / dt_dr - 1.0);
+        let n_ped_held = n_ped_rpm + k * tr_ped * (held_dped / dt_dped - 1.0);
         println!(
             "{kt:.0} | {dt_dr:.0}, {cf_dr:.0}, {held_dr:.0} | {dt_dped:.1}, {cf_dped:.1}, \
              {held_dped:.1} | {lambda_i:.4} | {tr_r:.3}, {fin_r:.3}, {mr_r:.3}, {fus_r:.3}, \
-             {tot_r:.3}, {n_r:.3} | {tr_ped:.4}, {n_ped:.4} | {n_r_held:.3}, {n_ped_held:.4}"
+             {tot_r:.3}, {n_r:.3} | {tr_ped:.4}, {n_ped:.4} | rpm held {n_r_rpm:.3}, \
+             {n_ped_rpm:.4} | held-inflow {n_r_held:.3}, {n_ped_held:.4}"
         );
         println!(
             "   full-model N_r {n_r_full:.3}; reduced/evaluation {:.3}, I_zz/(I_zz + J_blades) \
