@@ -612,9 +612,13 @@ Within 20 % on the dominant terms: L_p at 0 and 80 kt (-2 %, -5 %), M_q at 80 an
 +2 %), M_dlon at 0, 80, 160 kt (+10, -5, -6 %), L_dlat at 0 kt (-17 %). Not within 20 %: M_q in
 hover (27 % larger damping), L_p at 160 kt (34 % smaller), L_dlat at 80 kt (-20.4 %, at the edge)
 and 160 kt (-47 %), and every yaw term: N_r 58-63 % smaller and N_dped 24-50 % smaller at all
-three speeds. The yaw terms being low by a similar ratio points at the tail rotor's thrust
-derivatives (dT/dtheta and dT/dv: J-GenHel has its own tail-rotor model with a dynamic inflow
-state, fin q ratio and sidewash on the tail rotor) rather than the main rotor. The off-axis terms
+three speeds. Most of the yaw gap is how the two reduced models are formed (crates/uh60/docs/
+airframe.md, "Yaw damping against J-GenHel"): J-GenHel's 8-state reduction freezes its tail-rotor
+inflow state and holds rotor speed, which multiplies the tail rotor's dT/dr by 2.4 / 1.7 / 1.4 and
+dT/dped by 1.8 / 1.65 / 1.37; the model's tail rotor equals the closed form to 0.1 %. Reduced the
+same way, the model gives N_r -0.69 / -0.88 / -1.16 (J-GenHel -0.75 / -1.48 / -2.27) and N_dped
+0.039 / 0.044 / 0.041 (0.046 / 0.050 / 0.042); the forward-flight N_r remainder (41-49 %) is not
+explained (part is J-GenHel's large L_r through I_xz). The off-axis terms
 (L_q, L_r, M_p, M_r) differ in sign or by factors: J-GenHel's L_r (-4.9 at 80 kt, -10.5 at
 160 kt) and L_q (-2.6, -8.6) are large where the model's are small; wake curvature (absent in the
 model) and lead-lag are the usual sources of L_q / M_p, and L_r follows the tail rotor's yaw
