@@ -29,6 +29,7 @@ import pytest
 
 from harness import runs
 from harness.analytic import SHAPE_LINEAR, Profile, rate_limited_linear_radius_m
+from harness.runs import step_rows
 
 MASTERS = ["fmpy", "libcosim", "ecos"]
 STEP_S = 0.05  # exactly 50 000 000 ns for libcosim
@@ -63,12 +64,6 @@ CASES = {
     },
     "retract-smooth-early": {"profile.startTime": 10.0, "profile.duration": 45.0},
 }
-
-
-def step_rows(rows: dict) -> dict:
-    """Rows at communication points after the start (fmpy also records the start time)."""
-    keep = rows["time"] > 0.0
-    return {k: v[keep] for k, v in rows.items()}
 
 
 def assert_masters_agree(runs_by_master: dict) -> None:

@@ -18,11 +18,11 @@ from test_actuator_cosim import (
     STOP_S,
     assert_masters_agree,
     expected_radius,
-    step_rows,
 )
 
 from harness import runs
 from harness.analytic import Profile
+from harness.runs import step_rows
 from harness.ssp import SspArchive
 
 FT_M = 0.3048

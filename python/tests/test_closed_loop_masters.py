@@ -15,6 +15,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from harness.runs import worst_relative_difference
+
 PYTHON_DIR = Path(__file__).resolve().parents[1]
 ROOT = PYTHON_DIR.parent
 SSP = ROOT / "dist" / "SpanMorphClosedLoop.ssp"
@@ -78,8 +80,7 @@ def assert_agree(runs: dict[str, dict[str, np.ndarray]], steps: int) -> None:
         assert len(rows["time"]) == steps, master
         np.testing.assert_allclose(rows["time"], ref["time"], rtol=0, atol=1e-9)
         for s in SIGNALS:
-            scale = np.maximum(1.0, np.abs(ref[s]))
-            err = np.max(np.abs(rows[s] - ref[s]) / scale)
+            err = worst_relative_difference(ref[s], rows[s])
             assert err <= TOLERANCE, f"{master} vs fmpy: {s} differs by {err:.3e} (relative)"
 
 

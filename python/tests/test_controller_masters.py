@@ -12,16 +12,12 @@ something the others do not."""
 
 from __future__ import annotations
 
-import json
-import tempfile
-from pathlib import Path
-
 import numpy as np
 import pytest
 from conftest import require
 
 from harness.paths import DIST_DIR
-from harness.subproc import run_json
+from harness.runs import fmu_run, step_rows, worst_relative_difference
 
 STEP_S = 0.01  # exactly 10 000 000 ns for libcosim
 STOP_S = 2.0
@@ -34,37 +30,23 @@ MASTERS = ["fmpy", "libcosim", "ecos"]
 REL_TOL = 1e-12
 
 
-def run(master: str) -> dict[str, np.ndarray]:
-    fmu = require(DIST_DIR / "DynamicInversionFCS.fmu")
-    with tempfile.TemporaryDirectory() as tmp:
-        rows = run_json("harness.masters", [
-            master, "--fmu", str(fmu), "--params", json.dumps(PARAMS), "--outputs",
-            ",".join(OUTPUTS), "--step", repr(STEP_S), "--stop", repr(STOP_S)],
-            Path(tmp) / "out.json", timeout_s=300)  # fmt: skip
-    return {k: np.asarray(v, dtype=float) for k, v in rows.items()}
-
-
 @pytest.fixture(scope="module")
 def runs() -> dict[str, dict[str, np.ndarray]]:
-    return {m: run(m) for m in MASTERS}
-
-
-def after_start(r: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-    """The rows at t = h, 2h, ... (fmpy also records the start row)."""
-    keep = r["time"] > 0.5 * STEP_S
-    return {k: v[keep] for k, v in r.items()}
+    fmu = require(DIST_DIR / "DynamicInversionFCS.fmu")
+    return {
+        m: step_rows(fmu_run(m, fmu, PARAMS, STEP_S, STOP_S, OUTPUTS, timeout_s=300))
+        for m in MASTERS
+    }
 
 
 @pytest.mark.parametrize("master", ["libcosim", "ecos"])
 def test_masters_agree(runs, master: str) -> None:
-    ref, other = after_start(runs["fmpy"]), after_start(runs[master])
+    ref, other = runs["fmpy"], runs[master]
     n = round(STOP_S / STEP_S)
     assert len(ref["time"]) == len(other["time"]) == n
     assert np.allclose(ref["time"], other["time"], rtol=0, atol=1e-9)
     for name in OUTPUTS:
-        a, b = ref[name], other[name]
-        scale = np.maximum(np.abs(a), 1.0)
-        worst = float(np.max(np.abs(a - b) / scale))
+        worst = worst_relative_difference(ref[name], other[name])
         assert worst <= REL_TOL, f"{name}: fmpy and {master} differ by {worst:.3e} (relative)"
 
 
@@ -74,7 +56,7 @@ def test_every_master_passed_the_commands(runs, master: str) -> None:
     first-order command filters start at zero and move toward the commands (both positive).
     The outputs after fmi2DoStep(t, h) are the law evaluated at t (the stick command held over
     the step), so the row at t = h still shows the filters' initial zero."""
-    r = after_start(runs[master])
+    r = runs[master]
     for ref, cmd in [("reference.verticalSpeed", "command.verticalSpeed"),
                      ("reference.yawRate", "command.yawRate")]:  # fmt: skip
         v = r[ref]

@@ -12,16 +12,12 @@ reads something the others do not (an input, a parameter, the trim)."""
 
 from __future__ import annotations
 
-import json
-import tempfile
-from pathlib import Path
-
 import numpy as np
 import pytest
 from conftest import require
 
 from harness.paths import DIST_DIR
-from harness.subproc import run_json
+from harness.runs import fmu_run, step_rows, worst_relative_difference
 
 KT = 1852.0 / 3600.0
 STEP_S = 0.01  # exactly 10 000 000 ns for libcosim
@@ -37,42 +33,28 @@ MASTERS = ["fmpy", "libcosim", "ecos"]
 REL_TOL = 1e-12
 
 
-def run(master: str) -> dict[str, np.ndarray]:
-    fmu = require(DIST_DIR / "SpanMorphUH60.fmu")
-    with tempfile.TemporaryDirectory() as tmp:
-        rows = run_json("harness.masters", [
-            master, "--fmu", str(fmu), "--params", json.dumps(PARAMS), "--outputs",
-            ",".join(OUTPUTS), "--step", repr(STEP_S), "--stop", repr(STOP_S)],
-            Path(tmp) / "out.json", timeout_s=300)  # fmt: skip
-    return {k: np.asarray(v, dtype=float) for k, v in rows.items()}
-
-
 @pytest.fixture(scope="module")
 def runs() -> dict[str, dict[str, np.ndarray]]:
-    return {m: run(m) for m in MASTERS}
-
-
-def after_start(r: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-    """The rows at t = h, 2h, ... (fmpy also records the start row)."""
-    keep = r["time"] > 0.5 * STEP_S
-    return {k: v[keep] for k, v in r.items()}
+    fmu = require(DIST_DIR / "SpanMorphUH60.fmu")
+    return {
+        m: step_rows(fmu_run(m, fmu, PARAMS, STEP_S, STOP_S, OUTPUTS, timeout_s=300))
+        for m in MASTERS
+    }
 
 
 @pytest.mark.parametrize("master", ["libcosim", "ecos"])
 def test_masters_agree(runs, master: str) -> None:
-    ref, other = after_start(runs["fmpy"]), after_start(runs[master])
+    ref, other = runs["fmpy"], runs[master]
     n = round(STOP_S / STEP_S)
     assert len(ref["time"]) == len(other["time"]) == n
     assert np.allclose(ref["time"], other["time"], rtol=0, atol=1e-9)
     for name in OUTPUTS:
-        a, b = ref[name], other[name]
-        scale = np.maximum(np.abs(a), 1.0)
-        worst = float(np.max(np.abs(a - b) / scale))
+        worst = worst_relative_difference(ref[name], other[name])
         assert worst <= REL_TOL, f"{name}: fmpy and {master} differ by {worst:.3e} (relative)"
 
 
 def test_the_run_is_the_trimmed_flight(runs) -> None:
-    r = after_start(runs["fmpy"])
+    r = runs["fmpy"]
     # The inputs hold the trim sticks (the FMU set them at the trim; no master overrode them).
     assert np.all(r["stick.collective"] == r["trim.stick.collective"])
     # Near-steady at 40 kt: airspeed-level sanity, not a tolerance on the physics.

@@ -5,6 +5,7 @@ from __future__ import annotations
 import functools
 import json
 import tempfile
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -18,7 +19,15 @@ def _to_arrays(rows: dict) -> dict[str, np.ndarray]:
 
 
 @functools.cache
-def _fmu_run(master: str, fmu: str, params_json: str, step_s: float, stop_s: float) -> dict:
+def _fmu_run(
+    master: str,
+    fmu: str,
+    params_json: str,
+    outputs: tuple[str, ...],
+    step_s: float,
+    stop_s: float,
+    timeout_s: float,
+) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         rows = run_json(
             "harness.masters",
@@ -29,13 +38,14 @@ def _fmu_run(master: str, fmu: str, params_json: str, step_s: float, stop_s: flo
                 "--params",
                 params_json,
                 "--outputs",
-                ",".join(OUTPUTS),
+                ",".join(outputs),
                 "--step",
                 repr(step_s),
                 "--stop",
                 repr(stop_s),
             ],
             Path(tmp) / "out.json",
+            timeout_s=timeout_s,
         )
     return _to_arrays(rows)
 
@@ -62,9 +72,38 @@ def _ssp_run(master: str, ssp: str, set_name: str | None, step_s: float, stop_s:
     return _to_arrays(rows)
 
 
-def fmu_run(master: str, fmu: Path, params: dict, step_s: float, stop_s: float) -> dict:
-    return _fmu_run(master, str(fmu), json.dumps(params, sort_keys=True), step_s, stop_s)
+def fmu_run(
+    master: str,
+    fmu: Path,
+    params: dict,
+    step_s: float,
+    stop_s: float,
+    outputs: Sequence[str] = tuple(OUTPUTS),
+    timeout_s: float = 120.0,
+) -> dict:
+    """The FMU alone in `master`: {"time": ..., "<output>": ...} (the actuator's outputs unless
+    `outputs` names others)."""
+    return _fmu_run(
+        master,
+        str(fmu),
+        json.dumps(params, sort_keys=True),
+        tuple(outputs),
+        step_s,
+        stop_s,
+        timeout_s,
+    )
 
 
 def ssp_run(master: str, ssp: Path, set_name: str | None, step_s: float, stop_s: float) -> dict:
     return _ssp_run(master, str(ssp), set_name, step_s, stop_s)
+
+
+def step_rows(rows: dict) -> dict:
+    """Rows at communication points after the start (fmpy also records the start time)."""
+    keep = rows["time"] > 0.0
+    return {k: v[keep] for k, v in rows.items()}
+
+
+def worst_relative_difference(a: np.ndarray, b: np.ndarray) -> float:
+    """Largest |a - b| relative to max(|a|, 1)."""
+    return float(np.max(np.abs(a - b) / np.maximum(np.abs(a), 1.0)))
