@@ -962,17 +962,11 @@ impl<R: RotorModel> Vehicle<R> {
         dt: f64,
         n: usize,
     ) -> VehicleOutputs {
-        let (k, mut out) = self.derivatives(x, u, env, acc);
-        acc.update_from(&out);
-        let mut k1 = k.to_vec();
+        let mut e = self.evaluate(x, u, env, acc);
         for _ in 0..n {
-            self.rk4_from(x, &k1, u, env, acc, dt);
-            let (k, o) = self.derivatives(x, u, env, acc);
-            acc.update_from(&o);
-            k1 = k.to_vec();
-            out = o;
+            e = self.step_from(x, &e, u, env, acc, dt);
         }
-        out
+        e.outputs
     }
 
     /// Advance `x` by one RK4 step given its first stage `k1`. `acc` enters as the estimate
