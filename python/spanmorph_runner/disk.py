@@ -48,7 +48,8 @@ class DiskJob:
         if errors:
             raise DiskError("; ".join(errors))
         labels = [f"{w} R = {r:g} ft" for w, r in zip(("start", "end"), self.radii_ft, strict=True)]
-        _plot_module().plot([_plot_module().read(c) for c in self.csvs], labels, self.png, title)
+        plots = _plot_module()
+        plots.plot([plots.read(c) for c in self.csvs], labels, self.png, title)
         return self.png
 
     def cancel(self) -> None:
