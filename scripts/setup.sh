@@ -10,7 +10,10 @@ say() { printf '[setup] %s\n' "$*"; }
 die() { printf '[setup] ERROR: %s\n' "$*" >&2; exit 1; }
 
 # 1. libtbb.so.12: ecospy's native library links against it (Debian package libtbb12).
-if ldconfig -p | grep -q 'libtbb\.so\.12'; then
+# grep reads the whole list (no -q): with -q it exits at the first match, ldconfig then dies of
+# SIGPIPE and pipefail reports the pipeline as failed although the library is there.
+have_tbb() { ldconfig -p | grep 'libtbb\.so\.12' >/dev/null; }
+if have_tbb; then
     say "libtbb.so.12 present"
 else
     command -v apt-get >/dev/null || die "libtbb.so.12 missing and apt-get not available"
@@ -23,7 +26,7 @@ else
     $SUDO apt-get update -qq || die "apt-get update failed"
     DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq libtbb12 >/dev/null \
         || die "apt-get install libtbb12 failed"
-    ldconfig -p | grep -q 'libtbb\.so\.12' || die "libtbb.so.12 still not found after install"
+    have_tbb || die "libtbb.so.12 still not found after install"
 fi
 
 # 2. Python venv with the pinned requirements, rebuilt when requirements.txt changes.
