@@ -214,10 +214,17 @@ pub(crate) fn element_loads4(
     let lift_normal = q * cl_eff * u_t / cos_gamma;
     let lift_drag = neg(q) * cl_eff * u_p * cos_gamma;
     let profile_drag = q * cd * u_t;
-    let radial_lift = u_t
+    // As the scalar `element_loads`: where cos gamma is held at its floor the radial lift keeps
+    // the lift perpendicular to the velocity (`element::radial_lift_held_cos_gamma`).
+    let genhel_radial = u_t
         .abs()
         .cmp_gt(F4::splat(1e-6))
         .blend(neg(cl_eff) * u_p * cos_gamma / u_t, F4::ZERO);
+    let held = v_tr.cmp_gt(F4::splat(1e-9)) & (u_t.abs() / v_tr).cmp_lt(F4::splat(COS_GAMMA_MIN));
+    let radial_lift = held.blend(
+        neg(cl_eff) * u_p * u_t * (F4::ONE / cos_gamma - cos_gamma) / (u_rg * u_rg),
+        genhel_radial,
+    );
     ElementLoads4 {
         f_normal_n: lift_normal + q * cd * u_p,
         f_drag_n: profile_drag + lift_drag,
