@@ -39,4 +39,5 @@ pub mod trim;
 #[cfg(feature = "test-support")]
 pub mod test_support;
 
+pub use controls::{Stick, Sticks};
 pub use loads::{Loads, Vec3};
