@@ -12,9 +12,6 @@
 //! exact discretisation), [`compensator`] (integrators), [`inversion`] (the precomputed model),
 //! [`outer_loop`], [`governor`], [`controller`] (the law, continuous and discrete), [`gains`].
 
-// docs follow the axes/sticks rework
-#![allow(missing_docs)]
-
 pub mod analysis;
 pub mod compensator;
 pub mod controller;

@@ -21,18 +21,14 @@ pub mod fuselage;
 pub mod genhel_sticks;
 pub mod interference;
 pub mod mass;
-#[allow(missing_docs)] // docs follow the axes/sticks rework
 pub mod mixer;
 pub mod rigid_body;
 pub mod tail_rotor;
-#[allow(missing_docs)] // docs follow the axes/sticks rework
 pub mod vehicle;
 
 // Trim, linearisation and multi-blade coordinates.
-#[allow(missing_docs)] // docs follow the axes/sticks rework
 pub mod linearize;
 pub mod mbc;
-#[allow(missing_docs)] // docs follow the axes/sticks rework
 pub mod trim;
 
 // Test doubles for this crate's and the FMU crates' tests.

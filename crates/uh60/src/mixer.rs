@@ -31,8 +31,13 @@ use serde::Deserialize;
 /// Blade pitch controls, rad, in the project convention.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct PitchControls {
+    /// Main-rotor collective pitch theta0, rad (positive: more pitch, more thrust).
     pub theta0_rad: f64,
+    /// Main-rotor longitudinal cyclic theta1s, the `sin(psi_b)` harmonic, rad (positive: most
+    /// pitch on the advancing side, the disk tilting aft; raised by aft stick).
     pub theta1s_rad: f64,
+    /// Main-rotor lateral cyclic theta1c, the `cos(psi_b)` harmonic, rad (positive: most pitch
+    /// over the tail, the disk tilting left; lowered by right stick).
     pub theta1c_rad: f64,
     /// Tail-rotor collective from the mixer (before the tail rotor's bias and delta3), rad.
     pub theta0_tr_rad: f64,
@@ -67,7 +72,11 @@ pub struct Mixer {
 }
 
 impl Mixer {
-    /// The J-GenHel mixer (its affine equivalent) with the GenHel swashplate phase.
+    /// The J-GenHel mixer (its affine equivalent) with the GenHel swashplate phase, both read from
+    /// the shipped `uh60a_genhel_parameters.toml`.
+    ///
+    /// # Errors
+    /// [`DataError::Invalid`] when that file does not parse into the mixer's tables.
     pub fn uh60a() -> Result<Self, DataError> {
         let f: File = toml::from_str(UH60A_GENHEL_PARAMETERS).map_err(|e| DataError::Invalid {
             file: "uh60a_genhel_parameters.toml",

@@ -44,17 +44,28 @@ pub const DEFAULT_STEP_S: f64 = 0.0075;
 /// Where the main rotor sits and how it turns (what the assembly needs of its geometry).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RotorLayout {
-    /// Hub station, buttline and waterline, inches (FS aft, BL right, WL up positive).
+    /// Fuselage station of the hub centre, in (positive aft).
     pub hub_fs_in: f64,
+    /// Buttline of the hub centre, in (positive right).
     pub hub_bl_in: f64,
+    /// Waterline of the hub centre, in (positive up).
     pub hub_wl_in: f64,
+    /// Nominal rotor speed Omega, rad/s (UH-60A: 27, 258 rpm).
     pub omega_nominal_rad_per_s: f64,
+    /// Radius of the baseline (unmorphed) blade, m (26.83 ft); a non-finite radius input falls
+    /// back to it.
     pub baseline_radius_m: f64,
+    /// Smallest radius R_span of the morphing range, m (22.8 ft); inputs below are clamped.
     pub radius_min_m: f64,
+    /// Largest radius R_span of the morphing range, m (31.5 ft); inputs above are clamped.
     pub radius_max_m: f64,
+    /// Number of blades (4).
     pub number_of_blades: usize,
-    /// Flap-stop angles (up positive, down negative), rad: `flap_stop_hit` is raised beyond them.
+    /// Up flap-stop angle, rad (positive): [`VehicleOutputs::flap_stop_hit`] is raised at or
+    /// beyond it.
     pub flap_stop_up_rad: f64,
+    /// Down flap-stop angle, rad (negative): [`VehicleOutputs::flap_stop_hit`] is raised at or
+    /// below it.
     pub flap_stop_down_rad: f64,
 }
 
@@ -73,9 +84,14 @@ pub trait RotorModel {
 /// Which components contribute loads (a test configuration can switch them off).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Components {
+    /// Main-rotor hub loads (when false the rotor is not evaluated, its azimuth still turns at
+    /// Omega and its wash on the airframe is zero).
     pub main_rotor: bool,
+    /// Tail-rotor loads and torque.
     pub tail_rotor: bool,
+    /// Fuselage aerodynamic loads.
     pub fuselage: bool,
+    /// Stabilator and fin loads.
     pub empennage: bool,
     /// Integrate rotor speed, fuel flow and engine torque; when false they are held constant.
     pub engine: bool,
@@ -98,14 +114,20 @@ impl Default for Components {
 pub struct VehicleConfig {
     /// Gross mass including the main-rotor blades, kg.
     pub gross_weight_kg: f64,
-    /// CG station and waterline (and buttline), inches.
+    /// CG fuselage station, in (positive aft).
     pub cg_fs_in: f64,
+    /// CG waterline, in (positive up).
     pub cg_wl_in: f64,
+    /// CG buttline, in (positive right).
     pub cg_bl_in: f64,
-    /// Airframe inertias about the CG (main-rotor blades excluded), kg m^2.
+    /// Airframe roll inertia Ixx about the CG, body axes (main-rotor blades excluded), kg m^2.
     pub ixx_kg_m2: f64,
+    /// Airframe pitch inertia Iyy about the CG (blades excluded), kg m^2.
     pub iyy_kg_m2: f64,
+    /// Airframe yaw inertia Izz about the CG (blades excluded), kg m^2.
     pub izz_kg_m2: f64,
+    /// Airframe product of inertia Ixz = integral of x z dm about the CG (blades excluded),
+    /// kg m^2 (see [`RigidBody::new`]).
     pub ixz_kg_m2: f64,
     /// Drive-train polar inertia other than the main-rotor blades, referred to the rotor, kg m^2.
     pub drivetrain_inertia_kg_m2: f64,
@@ -193,16 +215,23 @@ pub struct Controls {
     /// for the throttle).
     #[serde(flatten)]
     pub sticks: Sticks,
-    /// Morphing input: rotor radius and its rate (clamped to the span range inside).
+    /// Morphing input: main-rotor radius R_span, m (clamped to the span range inside, see
+    /// [`Vehicle::clamp_radius`]).
     pub radius_m: f64,
+    /// Rate of the radius input, m/s (positive extending; zeroed where it would drive a clamped
+    /// radius further out of range).
     pub radius_dot_m_per_s: f64,
 }
 
 /// The full state.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct VehicleState {
+    /// Rigid-body states: body velocities, rates, Euler angles, NED position (the first 12).
     pub body: BodyState,
+    /// Main-rotor states: azimuth, blade flap angles and rates, Pitt-Peters inflow (the next 12).
     pub rotor: RotorState,
+    /// Engine and drive-train states: rotor speed Omega, fuel flow chi_f, engine torque Q_e (the
+    /// last 3).
     pub engine: EngineState,
 }
 
@@ -326,6 +355,7 @@ impl VehicleState {
 /// zero angular and 1 g specific force in steady flight (trim).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AccelEstimate {
+    /// Body angular acceleration (dp/dt, dq/dt, dr/dt), body axes, rad/s^2.
     pub omega_dot_body_rad_per_s2: Vec3,
     /// Specific force (non-gravitational force over mass) at the CG, body axes, m/s^2.
     pub specific_force_body_m_per_s2: Vec3,
@@ -352,16 +382,23 @@ impl AccelEstimate {
 pub struct Evaluation {
     /// dx/dt in the order of [`VehicleState::to_vec`].
     pub state_dot: [f64; VehicleState::LEN],
+    /// The outputs at the same (x, u).
     pub outputs: VehicleOutputs,
 }
 
 /// Loads of each component about the CG, body axes.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct LoadBreakdown {
+    /// Main-rotor hub loads (aerodynamic and blade inertial, blade weight included) referred to
+    /// the CG.
     pub main_rotor: Loads,
+    /// Tail-rotor thrust and torque referred to the CG.
     pub tail_rotor: Loads,
+    /// Fuselage aerodynamic loads referred to the CG.
     pub fuselage: Loads,
+    /// Stabilator aerodynamic loads about the CG.
     pub stabilator: Loads,
+    /// Vertical-fin aerodynamic loads about the CG.
     pub fin: Loads,
     /// Gravity on the airframe (blade weight is in the main-rotor hub loads).
     pub gravity: Loads,
@@ -373,69 +410,124 @@ pub struct LoadBreakdown {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct VehicleOutputs {
     // Main rotor.
+    /// Main-rotor aerodynamic thrust along the shaft, N (positive up).
     pub thrust_n: f64,
+    /// Main-rotor aerodynamic shaft torque the drive train supplies, N m (positive opposes
+    /// rotation).
     pub torque_nm: f64,
+    /// Main-rotor induced power (from the inflow through the disk), W.
     pub power_induced_w: f64,
+    /// Main-rotor profile power (section drag), W.
     pub power_profile_w: f64,
+    /// Main-rotor total shaft power Q Omega, W.
     pub power_total_w: f64,
+    /// Main-rotor thrust coefficient C_T = T / (rho pi R^2 (Omega R)^2) at the current radius.
     pub ct: f64,
+    /// Radius R_span the rotor used (the input after [`Vehicle::clamp_radius`]), m.
     pub radius_m: f64,
+    /// Radius rate the rotor used (after the clamp), m/s.
     pub radius_dot_m_per_s: f64,
+    /// Main-rotor wake skew angle chi, rad (0 in hover, towards 90 deg edgewise).
     pub wake_skew_rad: f64,
+    /// Main-rotor uniform induced velocity lambda0 Omega R at the disk, m/s (positive down
+    /// through the disk; 0 with the main rotor switched off).
     pub induced_velocity_m_per_s: f64,
     // Tail rotor.
+    /// Tail-rotor thrust (after the fin blockage), N (positive to starboard along the canted
+    /// shaft).
     pub tail_rotor_thrust_n: f64,
+    /// Tail-rotor shaft torque at the tail-rotor shaft, N m.
     pub tail_rotor_torque_nm: f64,
+    /// Tail-rotor shaft power, W.
     pub tail_rotor_power_w: f64,
     /// Tail-rotor blade collective seen by the blades (bias and delta3 included), rad.
     pub tail_rotor_blade_pitch_rad: f64,
     // Controls.
+    /// Main-rotor collective pitch theta0 from the mixer, rad (see [`PitchControls`]).
     pub theta0_rad: f64,
+    /// Main-rotor longitudinal cyclic theta1s (sin psi_b coefficient), rad (raised by aft stick).
     pub theta1s_rad: f64,
+    /// Main-rotor lateral cyclic theta1c (cos psi_b coefficient), rad (lowered by right stick).
     pub theta1c_rad: f64,
     /// Tail-rotor collective from the mixer, rad.
     pub theta0_tr_rad: f64,
+    /// Stabilator incidence from its schedule, rad (trailing edge down positive).
     pub stabilator_incidence_rad: f64,
     // Flapping (multi-blade coordinates) and inflow.
+    /// Coning beta0, the mean of the four flap angles, rad (positive up).
     pub beta0_rad: f64,
+    /// beta1s, the sin psi_b flapping coefficient, rad (positive: up on the advancing side, disk
+    /// tilted left).
     pub beta1s_rad: f64,
+    /// beta1c, the cos psi_b flapping coefficient, rad (positive: up over the tail, disk tilted
+    /// forward).
     pub beta1c_rad: f64,
+    /// Differential (reactionless) flapping betad, the (-1)^k mode, rad.
     pub betad_rad: f64,
+    /// d(beta0)/dt, rad/s.
     pub beta0_dot_rad_per_s: f64,
+    /// d(beta1s)/dt, rad/s (the multi-blade rate, see [`crate::mbc`]).
     pub beta1s_dot_rad_per_s: f64,
+    /// d(beta1c)/dt, rad/s (the multi-blade rate).
     pub beta1c_dot_rad_per_s: f64,
+    /// d(betad)/dt, rad/s.
     pub betad_dot_rad_per_s: f64,
+    /// Pitt-Peters uniform inflow lambda0, normalised by Omega R_span (positive down through
+    /// the disk).
     pub lambda0: f64,
+    /// Pitt-Peters sin psi_b inflow harmonic lambda1s, normalised by Omega R_span.
     pub lambda1s: f64,
+    /// Pitt-Peters cos psi_b inflow harmonic lambda1c, normalised by Omega R_span.
     pub lambda1c: f64,
     // Air data at the CG.
+    /// True airspeed at the CG (body velocity less the wind), m/s.
     pub airspeed_m_per_s: f64,
+    /// Angle of attack `atan2(w_air, u_air)` at the CG, rad (positive: air from below).
     pub alpha_rad: f64,
+    /// Sideslip angle `asin(v_air / V)` at the CG, rad (positive: air from the right; 0 below
+    /// 1e-9 m/s).
     pub beta_rad: f64,
+    /// Air density at the current altitude (ISA plus the offset), kg/m^3.
     pub density_kg_per_m3: f64,
     // Motion.
     /// Normal load factor `-f_z / g` (1 in level flight).
     pub load_factor: f64,
-    /// Ground speed along the heading, to its right, and vertical (up), m/s.
+    /// Ground speed along the heading (the horizontal NED velocity turned by psi), m/s.
     pub ground_speed_longitudinal_m_per_s: f64,
+    /// Ground speed to the right of the heading, m/s.
     pub ground_speed_lateral_m_per_s: f64,
+    /// Vertical ground speed, m/s (positive up: rate of climb).
     pub vertical_speed_up_m_per_s: f64,
+    /// Altitude `Environment::altitude_m - down_m`, m (positive up).
     pub altitude_m: f64,
-    /// Specific force at the CG and angular acceleration, body axes.
+    /// Specific force (non-gravitational force over mass) at the CG, body axes, m/s^2 (about
+    /// (0, 0, -g) in level flight: what an accelerometer reads).
     pub specific_force_body_m_per_s2: Vec3,
+    /// Body angular acceleration (dp/dt, dq/dt, dr/dt), body axes, rad/s^2.
     pub omega_dot_body_rad_per_s2: Vec3,
     // Propulsion.
+    /// Main-rotor speed Omega, rad/s.
     pub rotor_speed_rad_per_s: f64,
+    /// Main-rotor acceleration dOmega/dt, rad/s^2 (0 with the engine switched off).
     pub rotor_speed_dot_rad_per_s2: f64,
+    /// Engine torque Q_e of both engines referred to the main-rotor shaft, N m.
     pub engine_torque_nm: f64,
+    /// Engine power Q_e Omega, W.
     pub engine_power_w: f64,
+    /// Fuel flow chi_f of both engines, kg/s.
     pub fuel_flow_kg_per_s: f64,
     /// Torque the drive train demands at the main-rotor shaft (MR + TR + accessories), N m.
     pub load_torque_nm: f64,
+    /// Rigid-body mass: gross less the main-rotor blades at the current radius, kg.
     pub airframe_mass_kg: f64,
     // Loads and flags.
+    /// Loads of each component about the CG, body axes.
     pub loads: LoadBreakdown,
+    /// The radius input was outside the span range by more than round-off (or not finite) and
+    /// was clamped (the caller logs).
     pub radius_clamped: bool,
+    /// A blade is on a flap stop (at or beyond [`RotorLayout::flap_stop_up_rad`] or
+    /// [`RotorLayout::flap_stop_down_rad`]).
     pub flap_stop_hit: bool,
 }
 
@@ -462,7 +554,13 @@ pub struct Vehicle<R = MainRotor> {
 }
 
 impl<R: RotorModel> Vehicle<R> {
-    /// A vehicle around the given rotor model.
+    /// A vehicle around the given rotor model, with the UH-60A tail rotor, fuselage, empennage,
+    /// interference, T700 engine pair and mixer from the shipped data.
+    ///
+    /// # Errors
+    /// [`DataError::Invalid`] when the mass or inertias of `config` do not make a rigid body
+    /// (mass not positive, inertia tensor not positive definite), or a [`DataError`] when a
+    /// component's shipped data does not load.
     pub fn with_rotor(config: &VehicleConfig, rotor: R) -> Result<Self, DataError> {
         let layout = rotor.layout();
         let mass = MassProperties {
@@ -528,24 +626,31 @@ impl<R: RotorModel> Vehicle<R> {
     pub fn main_rotor(&self) -> &R {
         &self.rotor
     }
+    /// The tail rotor.
     pub fn tail_rotor(&self) -> &TailRotor {
         &self.tail_rotor
     }
+    /// The fuselage aerodynamics.
     pub fn fuselage(&self) -> &Fuselage {
         &self.fuselage
     }
+    /// The stabilator, its schedule and the fin.
     pub fn empennage(&self) -> &Empennage {
         &self.empennage
     }
+    /// The main-rotor wash and airframe interference tables.
     pub fn interference(&self) -> &Interference {
         &self.interference
     }
+    /// The engine and drive-train model.
     pub fn engine(&self) -> &Engine {
         &self.engine
     }
+    /// The mixing unit from sticks to blade pitch.
     pub fn mixer(&self) -> &Mixer {
         &self.mixer
     }
+    /// The configuration this vehicle was built with.
     pub fn config(&self) -> &VehicleConfig {
         &self.config
     }
@@ -553,6 +658,7 @@ impl<R: RotorModel> Vehicle<R> {
     pub fn mass_properties(&self) -> &MassProperties {
         &self.mass
     }
+    /// Hub position, rotor speed, span range and flap stops of the main rotor.
     pub fn rotor_layout(&self) -> &RotorLayout {
         &self.layout
     }
@@ -1040,6 +1146,10 @@ impl RotorModel for MainRotor {
 
 impl Vehicle<MainRotor> {
     /// The UH-60A with its blade-element main rotor (`MainRotor::uh60a`).
+    ///
+    /// # Errors
+    /// As [`Vehicle::with_rotor`], and a [`DataError`] when the main rotor's shipped data does
+    /// not load.
     pub fn new(config: &VehicleConfig) -> Result<Self, DataError> {
         Self::with_rotor(config, MainRotor::uh60a()?)
     }
