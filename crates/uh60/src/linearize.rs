@@ -12,9 +12,13 @@ pub mod jacobian {
     /// Jacobians of the state derivative (A, B) and the outputs (C, D).
     #[derive(Debug, Clone, PartialEq)]
     pub struct Jacobians {
+        /// d(xdot)/dx, n x n (n states).
         pub a: DMatrix<f64>,
+        /// d(xdot)/du, n x m (m inputs).
         pub b: DMatrix<f64>,
+        /// dy/dx, q x n (q outputs).
         pub c: DMatrix<f64>,
+        /// dy/du, q x m.
         pub d: DMatrix<f64>,
     }
 
@@ -25,6 +29,7 @@ pub mod jacobian {
         pub state_step: &'a [f64],
         /// Central-difference step of each input.
         pub input_step: &'a [f64],
+        /// Number of outputs `y` the model writes (the rows of C and D).
         pub n_outputs: usize,
         /// Number of equally spaced azimuth samples over the period.
         pub samples: usize,
@@ -32,6 +37,15 @@ pub mod jacobian {
 
     /// Averages the central-difference Jacobians over `samples` points of the periodic orbit.
     /// `orbit(j, x)` writes the orbit state at sample j; `f(j, x, u, xdot, y)` evaluates the model.
+    /// The state and input counts are the lengths of the steps in `p`; every sample weighs
+    /// `1 / samples`.
+    ///
+    /// # Errors
+    /// The first error `f` returns; no Jacobian is returned then.
+    ///
+    /// # Panics
+    /// If `u_ref` is shorter than `p.input_step`, or `f` or `orbit` index beyond the lengths they
+    /// are given.
     pub fn averaged<E>(
         p: &Perturbation<'_>,
         u_ref: &[f64],
@@ -155,14 +169,20 @@ const STATE_UNITS: [&str; 26] = [
     "engine fuel-flow unit",
     "N m",
 ];
-/// Offsets in [`STATE_NAMES`].
+/// Offset in [`STATE_NAMES`] of the four flap multi-blade coordinates (beta0, beta1s, beta1c,
+/// betad).
 pub const FLAP: usize = 12;
+/// Offset in [`STATE_NAMES`] of the four flap multi-blade rates.
 pub const FLAP_RATE: usize = 16;
+/// Offset in [`STATE_NAMES`] of the three Pitt-Peters inflow states.
 pub const INFLOW: usize = 20;
+/// Offset in [`STATE_NAMES`] of the three engine states (Omega, chi_f, Q_e), the last ones.
 pub const ENGINE: usize = 23;
 
-/// Pilot inputs u1 and the morphing input u2.
+/// Pilot inputs u1 (the sticks and the throttle, %, in the canonical order of [`Sticks`]), the
+/// `"controls"` input group of the full model.
 pub const CONTROL_NAMES: [&str; 5] = ["lat", "long", "coll", "ped", "tht"];
+/// The morphing input u2 (rotor radius R_span, m), the full model's input group of that name.
 pub const RADIUS_NAME: &str = "radius";
 
 /// Outputs of the full model. The first four are the controller's inner-loop outputs.
@@ -193,7 +213,10 @@ const OUTPUT_UNITS: [&str; 19] = [
 ];
 /// States, inputs and outputs of the controller's quasi-steady model.
 pub const REDUCED_STATES: [&str; 8] = ["u", "v", "w", "p", "q", "r", "phi", "theta"];
+/// Inputs of the controller's quasi-steady model: the four flight controls (no throttle), %.
 pub const REDUCED_CONTROLS: [&str; 4] = ["lat", "long", "coll", "ped"];
+/// Outputs of the controller's quasi-steady model: the inner-loop outputs (phi, theta, vertical
+/// speed up, yaw rate r) and the ground speeds along and across the heading of the outer loop.
 pub const REDUCED_OUTPUTS: [&str; 6] =
     ["phi", "theta", "v_z_up", "r", "v_x_heading", "v_y_heading"];
 
@@ -202,6 +225,8 @@ pub const REDUCED_OUTPUTS: [&str; 6] =
 pub struct LinearizeOptions {
     /// Azimuth samples per revolution of the periodic orbit (the Jacobian is averaged over them).
     pub azimuth_samples: usize,
+    /// RK4 steps per revolution when the orbit is integrated between the samples (rounded down
+    /// to a multiple of `azimuth_samples`, at least one step per sample).
     pub steps_per_revolution: usize,
 }
 
@@ -217,20 +242,29 @@ impl Default for LinearizeOptions {
 /// Full and reduced models with the full model's eigen-analysis.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Linearization {
+    /// The 26-state model ([`STATE_NAMES`], [`OUTPUT_NAMES`]) with the input groups
+    /// `"controls"` ([`CONTROL_NAMES`]) and [`RADIUS_NAME`], about the revolution means.
     pub full: LinearModel,
+    /// The controller's 8-state model of [`reduce_for_controller`].
     pub reduced: LinearModel,
+    /// Eigenvalues and mode shapes of the full model, named (`lti::LinearModel::modes`).
     pub modes: Vec<Mode>,
 }
 
+/// Why [`linearize`] returned no model.
 #[derive(Debug, thiserror::Error)]
 pub enum LinearizeError {
+    /// The trim result given is not a converged trim point; the text says why.
     #[error("the trim point did not converge: {0}")]
     NotTrimmed(String),
+    /// Building, reducing or analysing the linear model failed (e.g. a singular residualised
+    /// block or the acceleration loop without a solution).
     #[error(transparent)]
     Lti(#[from] LtiError),
 }
 
-/// The linear state vector of a flight state (flapping in multi-blade coordinates at its azimuth).
+/// The linear state vector of a flight state (flapping in multi-blade coordinates at its azimuth),
+/// in the order of [`STATE_NAMES`].
 pub fn to_linear_state(x: &FlightState) -> [f64; 26] {
     let mut v = [0.0; 26];
     v[..12].copy_from_slice(&x.body);
@@ -247,7 +281,11 @@ pub fn to_linear_state(x: &FlightState) -> [f64; 26] {
     v
 }
 
-/// The flight state of a linear state vector at rotor azimuth `psi_rad`.
+/// The flight state of a linear state vector at rotor azimuth `psi_rad` (the inverse of
+/// [`to_linear_state`]).
+///
+/// # Panics
+/// If `v` has other than 26 values.
 pub fn from_linear_state(v: &[f64], psi_rad: f64) -> FlightState {
     let mut x = FlightState::default();
     x.body.copy_from_slice(&v[..12]);
@@ -262,7 +300,8 @@ pub fn from_linear_state(v: &[f64], psi_rad: f64) -> FlightState {
     x
 }
 
-/// d/dt of the linear state vector from a flight state and its derivative.
+/// d/dt of the linear state vector from a flight state and its derivative (the multi-blade
+/// rates and accelerations from the blades', at the state's azimuth and rotor speed).
 pub fn linear_derivative(x: &FlightState, x_dot: &FlightState) -> [f64; 26] {
     let mut v = [0.0; 26];
     v[..12].copy_from_slice(&x_dot.body);
@@ -285,7 +324,11 @@ pub fn linear_derivative(x: &FlightState, x_dot: &FlightState) -> [f64; 26] {
 }
 
 /// The outputs of [`OUTPUT_NAMES`] from a state, its derivative and the model's observations;
-/// the altitude is that of the NED origin (`reference_altitude_m`) minus `down`.
+/// the altitude is that of the NED origin (`reference_altitude_m`) minus `down`. Writes them
+/// into `y` in the units of the full model (rad, m/s, rad/s, m, N, N m, W).
+///
+/// # Panics
+/// If `y` does not have exactly `OUTPUT_NAMES.len()` values.
 pub fn outputs(
     x: &FlightState,
     x_dot: &FlightState,
@@ -341,6 +384,15 @@ fn state_steps(x0: &[f64; 26]) -> [f64; 26] {
 
 /// Linearises `model` about a converged trim point: revolution-averaged Jacobians in
 /// multi-blade coordinates, the 8-state reduction, and the full model's modes.
+///
+/// The rotor's periodic orbit is sampled at `opts.azimuth_samples` azimuths, the Jacobians are
+/// averaged over them and the acceleration loop of the hub-motion terms is closed (see
+/// `close_acceleration_loop`); the operating point holds the revolution means of the states
+/// and outputs and the trim request's conditions.
+///
+/// # Errors
+/// [`LinearizeError::NotTrimmed`] if `trim` did not converge; [`LinearizeError::Lti`] if the
+/// acceleration loop, the model, its reduction or its eigen-analysis cannot be formed.
 pub fn linearize<M: FlightModel + ?Sized>(
     model: &M,
     trim: &TrimResult,
@@ -553,7 +605,12 @@ fn close_acceleration_loop(
 }
 
 /// The controller's 8-state model: rotor (flap, inflow) residualised; heading, position,
-/// propulsion states and the throttle truncated (held at trim).
+/// propulsion states and the throttle truncated (held at trim). Its states are
+/// [`REDUCED_STATES`], its inputs [`REDUCED_CONTROLS`], its outputs [`REDUCED_OUTPUTS`].
+///
+/// # Errors
+/// An [`LtiError`] if `full` lacks a named state, input or output, or the residualised rotor
+/// block is singular.
 pub fn reduce_for_controller(full: &LinearModel) -> Result<LinearModel, LtiError> {
     let residualise: Vec<&str> = STATE_NAMES[FLAP..ENGINE].to_vec();
     let truncate: Vec<&str> = BODY_NAMES[8..]
