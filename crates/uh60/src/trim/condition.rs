@@ -20,7 +20,10 @@ pub fn angle_of_attack_rad(gamma: f64, beta: f64, phi: f64, theta: f64) -> Optio
     Some((k / r).acos() - b.atan2(a))
 }
 
-/// Body state of the condition (position: the NED origin, at the reference altitude).
+/// Body state of the condition (position: the NED origin, at the reference altitude), in the
+/// order of [`BODY_NAMES`]: airspeed in m/s, angles in rad, turn rate (Euler psi_dot) in rad/s.
+/// `None` if no angle of attack gives the flight-path angle at that attitude (see
+/// [`angle_of_attack_rad`]); at zero airspeed the velocities are zero.
 pub fn body_state(
     airspeed_m_per_s: f64,
     gamma_rad: f64,

@@ -11,10 +11,15 @@ use super::newton::Outcome;
 /// A pilot control.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Control {
+    /// Lateral cyclic stick (0 % full left, 100 % full right).
     Lateral,
+    /// Longitudinal cyclic stick (0 % full forward, 100 % full aft).
     Longitudinal,
+    /// Collective (0 % bottom, 100 % top).
     Collective,
+    /// Pedals (0 % full left, 100 % full right).
     Pedal,
+    /// Throttle (0 % idle, 100 % full throttle).
     Throttle,
 }
 
@@ -56,15 +61,20 @@ impl Control {
 /// Which end of a travel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Stop {
+    /// The 0 % end.
     Low,
+    /// The 100 % end.
     High,
 }
 
 /// An attitude unknown of the trim.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Angle {
+    /// The bank angle phi (the lateral unknown when the sideslip is given).
     Phi,
+    /// The pitch attitude theta.
     Theta,
+    /// The sideslip (the lateral unknown of a zero-bank trim).
     Sideslip,
 }
 
@@ -87,31 +97,50 @@ pub enum TrimLimit {
     /// The engines at full throttle cannot supply the shaft power the drive train needs (main
     /// and tail rotor, accessories) at nominal rotor speed.
     Power {
+        /// Shaft power the drive train needs at the last iterate, W.
         required_w: f64,
         /// `None` when the model does not say what its engines can give.
         available_w: Option<f64>,
     },
     /// A control at a stop of its travel while the equilibrium needs it further.
     ControlStop {
+        /// The control at its stop.
         control: Control,
+        /// Which end of its travel.
         stop: Stop,
+        /// Where it is, % (at the stop).
         value_pct: f64,
         /// Where the last Newton step (the local linear model) would put it, %.
         wanted_pct: f64,
     },
     /// An attitude (or the sideslip) at the trim's bound (`TrimOptions::angle_bound_rad`).
-    AttitudeBound { angle: Angle, value_rad: f64 },
+    AttitudeBound {
+        /// The attitude unknown at its bound.
+        angle: Angle,
+        /// Its value there, rad (+- the bound).
+        value_rad: f64,
+    },
     /// Blades on their flap stops over the trim orbit.
     FlapStop,
     /// The rotor did not settle to a periodic orbit: no steady rotor state at this condition.
-    RotorNotPeriodic { revolutions: usize, defect: f64 },
+    RotorNotPeriodic {
+        /// Revolutions integrated before giving up (`PeriodicOptions::max_revolutions`).
+        revolutions: usize,
+        /// Change of the rotor state over the last revolution (blade angles and rates / Omega,
+        /// rad; inflow states), against `PeriodicOptions::tolerance`.
+        defect: f64,
+    },
     /// The solver stopped without reaching any of the limits above (kept so that a failure is
     /// never hidden; the trim's reach work aims to leave it unused).
     Solver {
+        /// Why the Newton iteration stopped.
         outcome: Outcome,
+        /// Newton iterations taken.
         iterations: usize,
         /// Largest rigid-body residual over its tolerance, and its name.
         scaled_residual: f64,
+        /// Name of that residual (one of [`BODY_RESIDUAL_NAMES`], or "engine rates" when the
+        /// body converged and the engine did not).
         residual: String,
     },
 }

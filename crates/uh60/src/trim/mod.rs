@@ -37,6 +37,11 @@ use self::model::FlightModel;
 /// both hold. If the body accelerations are not zeroed from the starting guess, the trim walks in
 /// airspeed from hover to the request (`TrimOptions::continuation_step_m_per_s`). Non-convergence
 /// is reported in the result (`converged = false`, `limits`, `message`).
+///
+/// # Errors
+/// [`TrimError::InvalidRequest`] when the request is refused (airspeed negative or not finite,
+/// radius not positive), when no angle of attack gives the requested flight-path angle at an
+/// iterate's attitude, or when `opts.max_passes` is zero.
 pub fn trim<M: FlightModel + ?Sized>(
     model: &M,
     req: &TrimRequest,

@@ -13,28 +13,45 @@ use crate::Vec3;
 pub const BODY_NAMES: [&str; 12] = [
     "u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_north", "y_east", "z_down",
 ];
+/// Index in [`FlightState::body`] of u, the body-axis velocity along x (forward), m/s.
 pub const U: usize = 0;
+/// Index of v, the body-axis velocity along y (right), m/s.
 pub const V: usize = 1;
+/// Index of w, the body-axis velocity along z (down), m/s.
 pub const W: usize = 2;
+/// Index of the roll rate p, rad/s (positive right wing down).
 pub const P: usize = 3;
+/// Index of the pitch rate q, rad/s (positive nose up).
 pub const Q: usize = 4;
+/// Index of the yaw rate r, rad/s (positive nose right).
 pub const R: usize = 5;
+/// Index of the roll angle phi, rad (positive right wing down).
 pub const PHI: usize = 6;
+/// Index of the pitch attitude theta, rad (positive nose up).
 pub const THETA: usize = 7;
+/// Index of the heading psi, rad (from north towards east).
 pub const PSI: usize = 8;
+/// Index of the position north of the NED origin, m.
 pub const NORTH: usize = 9;
+/// Index of the position east of the NED origin, m.
 pub const EAST: usize = 10;
+/// Index of the position below the NED origin, m (altitude = reference altitude - down).
 pub const DOWN: usize = 11;
 
 /// Engine state layout: rotor speed Omega (rad/s), fuel flow chi_f, engine torque Q_e (N m).
 pub const ENGINE_NAMES: [&str; 3] = ["omega", "chi_f", "q_e"];
+/// Index of the rotor speed Omega (rad/s) in [`FlightState::engine`].
 pub const OMEGA: usize = 0;
 
 /// The full vehicle state in flat form.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct FlightState {
+    /// Rigid-body states in the order of [`BODY_NAMES`] (indices [`U`] ... [`DOWN`]).
     pub body: [f64; 12],
+    /// Main-rotor states: azimuth, individual blade flap angles and rates, Pitt-Peters inflow.
     pub rotor: RotorState,
+    /// Engine states in the order of [`ENGINE_NAMES`]: Omega (rad/s), fuel flow chi_f (kg/s),
+    /// engine torque Q_e referred to the main rotor (N m).
     pub engine: [f64; 3],
 }
 
@@ -44,15 +61,19 @@ pub const CONTROL_TRAVEL_PCT: (f64, f64) = (0.0, 100.0);
 /// Pilot controls (percent of travel) and the morphing input.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
+    /// Stick positions and throttle, % of travel (directions in `crate::mixer`).
     #[serde(flatten)]
     pub sticks: Sticks,
+    /// Main-rotor radius R_span, m (held: the trim is steady, its rate is zero).
     pub radius_m: f64,
 }
 
 /// Atmosphere of the trim point.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Atmosphere {
+    /// Altitude of the NED origin, m; ISA is evaluated at this altitude less `down`.
     pub altitude_m: f64,
+    /// ISA temperature offset, K.
     pub temperature_offset_k: f64,
 }
 
@@ -62,7 +83,10 @@ pub struct Atmosphere {
 /// perturbs them and closes the loop with the values the evaluation implies.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct HubAcceleration {
+    /// Body angular acceleration (dp/dt, dq/dt, dr/dt), body axes, rad/s^2 (zero in trim).
     pub omega_dot_body_rad_per_s2: Vec3,
+    /// Specific force (non-gravitational force over mass) at the CG, body axes, m/s^2 (the force
+    /// balancing gravity in trim).
     pub specific_force_body_m_per_s2: Vec3,
     /// Rotor-speed rate, rad/s^2 (the state derivative `Omega_dot` of the same evaluation
     /// once the loop is closed).
@@ -72,16 +96,27 @@ pub struct HubAcceleration {
 /// Quantities reported with a trim point (averaged over a revolution).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Observed {
+    /// Main-rotor collective pitch theta0, rad.
     pub theta0_rad: f64,
+    /// Main-rotor longitudinal cyclic theta1s (sin psi_b coefficient), rad.
     pub theta1s_rad: f64,
+    /// Main-rotor lateral cyclic theta1c (cos psi_b coefficient), rad.
     pub theta1c_rad: f64,
+    /// Tail-rotor collective from the mixer (before its bias and delta3), rad.
     pub theta0_tr_rad: f64,
+    /// Main-rotor thrust along the shaft, N (positive up).
     pub thrust_n: f64,
+    /// Main-rotor aerodynamic shaft torque, N m (positive opposes rotation).
     pub torque_nm: f64,
+    /// Main-rotor induced power, W.
     pub power_induced_w: f64,
+    /// Main-rotor profile power, W.
     pub power_profile_w: f64,
+    /// Main-rotor total shaft power Q Omega, W.
     pub power_total_w: f64,
+    /// Tail-rotor thrust, N (positive to starboard along the canted shaft).
     pub tail_thrust_n: f64,
+    /// Tail-rotor shaft power, W.
     pub tail_power_w: f64,
     /// Shaft power the drive train demands (main + tail rotor + accessories), W.
     pub load_power_w: f64,
@@ -90,6 +125,7 @@ pub struct Observed {
     /// (m/s^2), body axes. Linearisation closes this loop (see `crate::linearize`), with the
     /// rotor-speed rate taken from the state derivative (`engine[OMEGA]`).
     pub omega_dot_body_rad_per_s2: [f64; 3],
+    /// Specific force at the CG, body axes, m/s^2 (the second half of the loop above).
     pub specific_force_body_m_per_s2: [f64; 3],
     /// True if the model clamped the radius input at any sample.
     pub radius_clamped: bool,

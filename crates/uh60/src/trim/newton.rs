@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 /// Settings of [`solve`]; every vector has one entry per unknown (or per residual).
 #[derive(Debug, Clone, PartialEq)]
 pub struct NewtonOptions {
+    /// Newton iterations before stopping as [`Outcome::MaxIterations`].
     pub max_iterations: usize,
     /// Convergence when every |residual_i / residual_scale_i| is below this.
     pub tolerance: f64,
@@ -16,21 +17,26 @@ pub struct NewtonOptions {
     pub max_step: Vec<f64>,
     /// Residual i is divided by this before norms are taken (makes units comparable).
     pub residual_scale: Vec<f64>,
-    /// Lower and upper bounds of each unknown (the iterate is clamped).
+    /// Lower bound of each unknown (the iterate is clamped to it).
     pub lower: Vec<f64>,
+    /// Upper bound of each unknown (the iterate is clamped to it; the Jacobian steps backwards
+    /// where a forward step would cross it).
     pub upper: Vec<f64>,
     /// Halvings of the step tried before a step that does not reduce the norm is accepted.
     pub line_search_halvings: usize,
     /// Stop as [`Outcome::Stalled`] when the scaled norm is not below `stall_factor` times its
     /// value `stall_window` iterations earlier (`stall_window` 0: never).
     pub stall_window: usize,
+    /// Fraction the scaled norm must fall below over `stall_window` iterations.
     pub stall_factor: f64,
 }
 
 /// Why the iteration stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Outcome {
+    /// Every scaled residual below the tolerance.
     Converged,
+    /// The iteration limit was reached first.
     MaxIterations,
     /// The Jacobian was singular: the unknowns do not control the residuals independently.
     SingularJacobian,
@@ -44,11 +50,15 @@ pub enum Outcome {
 /// Result of [`solve`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct NewtonReport {
+    /// The last iterate (within the bounds).
     pub x: Vec<f64>,
+    /// The residual at `x`, unscaled.
     pub residual: Vec<f64>,
     /// Max-norm of the scaled residual.
     pub scaled_norm: f64,
+    /// Iterations taken.
     pub iterations: usize,
+    /// Why the iteration stopped.
     pub outcome: Outcome,
     /// Where the last full Newton step pointed, before the step limit and the bounds (what the
     /// local linear model asks of each unknown), if a Jacobian was formed.
@@ -56,6 +66,7 @@ pub struct NewtonReport {
 }
 
 impl NewtonReport {
+    /// True if the outcome is [`Outcome::Converged`].
     pub fn converged(&self) -> bool {
         self.outcome == Outcome::Converged
     }
@@ -72,6 +83,16 @@ fn scaled_norm(r: &[f64], scale: &[f64]) -> f64 {
 }
 
 /// Solves f(x) = 0 from `x0`. `f` writes the residual and may fail with its own error.
+///
+/// There may be more residuals than unknowns (least squares by SVD; square systems by LU). A
+/// failure to converge is not an error: it is the report's [`Outcome`].
+///
+/// # Errors
+/// The first error `f` returns.
+///
+/// # Panics
+/// If a vector of `opts` has fewer entries than `x0` (per unknown) or than the residual
+/// (`residual_scale` sets the residual count).
 pub fn solve<E>(
     mut f: impl FnMut(&[f64], &mut [f64]) -> Result<(), E>,
     x0: &[f64],

@@ -29,6 +29,7 @@ pub struct TrimOptions {
     pub initial_sticks_pct: [f64; 4],
     /// Starting guess of phi (or of the sideslip for a zero-bank trim) and theta, rad.
     pub initial_phi_or_beta_rad: f64,
+    /// Starting guess of the pitch attitude theta, rad.
     pub initial_theta_rad: f64,
     /// Forward-difference step of the stick unknowns in the rigid-body Jacobian, % of travel.
     /// 0.1 %: large against the periodic orbit's noise (tolerance 1e-7 rad), small against the
@@ -55,6 +56,7 @@ pub struct TrimOptions {
     /// iteration divides the residual by far more than 2 in 4 iterations; a start caught on a
     /// stop or in the stalled-rotor region crawls (measured: 1-20 % in 4 iterations).
     pub stall_window: usize,
+    /// The factor of that stall test (0.5: the residual must halve in `stall_window` iterations).
     pub stall_factor: f64,
     /// Airspeed step of the continuation from hover, m/s (0: no continuation). 20 kt: from a
     /// converged neighbour 20 kt away the trim converges in 2-3 iterations across the speed
@@ -74,6 +76,8 @@ pub struct TrimOptions {
     /// 0.1 kt: the stick step's share of the trim's range), and its largest change in one Newton
     /// iteration, m/s (2.5 m/s, 5 kt).
     pub fold_airspeed_jacobian_step_m_per_s: f64,
+    /// Largest airspeed change in one Newton iteration of the collective walk, m/s (see the
+    /// field above).
     pub fold_max_airspeed_step_m_per_s: f64,
     /// Passes of rigid-body stage then engine stage. The engine does not act on the body with the
     /// rotor speed frozen, but its torque reaction might in a given model: 3 passes, where 1 or 2

@@ -40,11 +40,16 @@ pub struct Orbit {
     pub start: FlightState,
     /// Revolution averages of the body and engine derivatives.
     pub body_dot: [f64; 12],
+    /// Revolution averages of the engine derivatives (Omega_dot rad/s^2, chi_f_dot kg/s^2,
+    /// Q_e_dot N m/s).
     pub engine_dot: [f64; 3],
+    /// Revolution averages of the observed quantities over the last revolution.
     pub observed: Observed,
+    /// Revolutions integrated.
     pub revolutions: usize,
     /// Change over the last revolution (the periodicity measure).
     pub defect: f64,
+    /// The defect is below [`PeriodicOptions::tolerance`].
     pub periodic: bool,
 }
 
@@ -73,7 +78,8 @@ fn defect(a: &RotorState, b: &RotorState, omega: f64) -> f64 {
     d
 }
 
-/// One RK4 step of the rotor states only; returns the first-stage derivative and outputs.
+/// One RK4 step of `dt` seconds of the rotor states only (body and engine frozen); returns the
+/// first-stage derivative and outputs.
 pub fn rotor_step<M: FlightModel + ?Sized>(
     model: &M,
     x: &mut FlightState,
@@ -100,7 +106,9 @@ pub fn rotor_step<M: FlightModel + ?Sized>(
     (k1, obs)
 }
 
-/// Integrates from `x` (its rotor azimuth is reset to 0) to the periodic steady state.
+/// Integrates from `x` (its rotor azimuth is reset to 0) to the periodic steady state, at most
+/// `opts.max_revolutions` revolutions at the rotor speed of `x`. Not settling is no error: the
+/// orbit says so (`periodic` false; stopped early when the defect is not finite).
 pub fn solve<M: FlightModel + ?Sized>(
     model: &M,
     x: &FlightState,
@@ -159,7 +167,12 @@ pub fn solve<M: FlightModel + ?Sized>(
     orbit
 }
 
-/// `count` equally spaced states of one revolution from a periodic start state (psi = 0).
+/// `count` equally spaced states of one revolution from a periodic start state (psi = 0),
+/// integrated with `steps_per_revolution` RK4 steps (rounded down to a multiple of `count`, at
+/// least one per sample).
+///
+/// # Panics
+/// If `count` is zero.
 pub fn samples<M: FlightModel + ?Sized>(
     model: &M,
     start: &FlightState,

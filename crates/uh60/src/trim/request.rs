@@ -11,7 +11,10 @@ use crate::units::{DEG_TO_RAD, KT_TO_M_PER_S, LB_TO_KG, M_TO_FT};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum LateralConstraint {
     /// Sideslip given; the bank angle phi is an unknown.
-    Sideslip { sideslip_rad: f64 },
+    Sideslip {
+        /// The sideslip angle, rad (positive: air from the right, `v = V sin beta`).
+        sideslip_rad: f64,
+    },
     /// Bank angle zero; the sideslip is an unknown (below `min_airspeed_for_zero_bank_m_per_s`
     /// sideslip is meaningless and the trim uses zero sideslip instead, saying so).
     ZeroBank,
@@ -25,17 +28,24 @@ pub struct TrimRequest {
     pub airspeed_m_per_s: f64,
     /// Climb angle of the air-relative velocity, rad (positive up).
     pub flight_path_angle_rad: f64,
+    /// How the lateral degree of freedom is fixed (given sideslip, or zero bank).
     pub lateral: LateralConstraint,
+    /// Heading psi of the trim point, rad (from north towards east).
     pub heading_rad: f64,
     /// Steady turn rate (Euler psi_dot), rad/s; 0 for straight flight.
     pub turn_rate_rad_per_s: f64,
+    /// Altitude of the trim point, m (the NED origin; ISA is evaluated there).
     pub altitude_m: f64,
+    /// ISA temperature offset, K.
     pub temperature_offset_k: f64,
+    /// Main-rotor radius R_span of the trim point, m (must be positive; the vehicle clamps it
+    /// to its span range).
     pub radius_m: f64,
 }
 
 impl TrimRequest {
-    /// Straight and level flight at zero sideslip.
+    /// Straight and level flight at zero sideslip, heading north, ISA: airspeed in m/s,
+    /// altitude in m, rotor radius in m.
     pub fn level(airspeed_m_per_s: f64, altitude_m: f64, radius_m: f64) -> Self {
         Self {
             airspeed_m_per_s,
@@ -109,11 +119,15 @@ fn thousands(x: f64) -> String {
 /// A trimmed (or failed) flight condition.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TrimResult {
+    /// The condition asked for.
     pub request: TrimRequest,
     /// Sticks and throttle at trim, %, with the radius.
     pub inputs: Inputs,
+    /// Bank angle phi at trim, rad (positive right wing down; 0 for a zero-bank trim).
     pub phi_rad: f64,
+    /// Pitch attitude theta at trim, rad (positive nose up).
     pub theta_rad: f64,
+    /// Sideslip at trim, rad (the requested one, or the unknown of a zero-bank trim).
     pub sideslip_rad: f64,
     /// The full state with the rotor on its periodic orbit at psi = 0.
     pub state: FlightState,
@@ -122,10 +136,15 @@ pub struct TrimResult {
     pub residual: [f64; 9],
     /// Revolution averages of the observed quantities.
     pub observed: Observed,
+    /// Newton iterations taken, continuation included.
     pub iterations: usize,
     /// Rotor revolutions of the last periodic solution and its defect.
     pub rotor_revolutions: usize,
+    /// Change of the rotor state over the last revolution of that solution (see
+    /// [`crate::trim::periodic::Orbit::defect`]).
     pub rotor_defect: f64,
+    /// True when the body accelerations and the engine rates are within tolerance and the
+    /// rotor is periodic (then `limits` is empty).
     pub converged: bool,
     /// What stops the trim where it did not converge (empty when it converged).
     #[serde(default)]
@@ -141,6 +160,8 @@ pub struct TrimResult {
 /// turns it into [`TrimError::NoTrim`].
 #[derive(Debug, thiserror::Error)]
 pub enum TrimError {
+    /// The request cannot be trimmed for (airspeed negative or not finite, radius not positive);
+    /// the text names the value.
     #[error("invalid trim request: {0}")]
     InvalidRequest(String),
     /// No trim at the condition, and why.
@@ -148,6 +169,7 @@ pub enum TrimError {
     NoTrim {
         /// The requested condition in display units (kt, lb, ft).
         condition: String,
+        /// What stops the trim there.
         limits: Vec<TrimLimit>,
     },
 }
@@ -164,6 +186,9 @@ impl TrimResult {
     }
 
     /// The result, or the reason it is not a trim.
+    ///
+    /// # Errors
+    /// [`TrimError::NoTrim`] with the condition and the limits when the trim did not converge.
     pub fn ensure_converged(&self) -> Result<&Self, TrimError> {
         if self.converged {
             Ok(self)

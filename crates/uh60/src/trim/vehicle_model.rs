@@ -54,6 +54,8 @@ impl FlightState {
         to_vehicle(self)
     }
 
+    /// The flat state of the vehicle's own state type (the inverse of
+    /// [`Self::to_vehicle_state`]).
     pub fn from_vehicle_state(x: &VehicleState) -> Self {
         from_vehicle(x)
     }
