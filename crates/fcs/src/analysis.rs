@@ -17,7 +17,10 @@ use controls::Sticks;
 /// The closed-loop matrix and the names of its states.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ClosedLoop {
+    /// The closed-loop system matrix, n x n (the plant's 8 states, then the controller's).
     pub a: DMatrix<f64>,
+    /// Names of its states: the plant's `u v w p q r phi theta`, then the controller states in
+    /// the loop (`roll_ref`, `roll_ref_rate`, ... as [`crate::ControllerState`] names them).
     pub states: Vec<&'static str>,
 }
 
@@ -170,12 +173,19 @@ pub const COMMANDS_GROUP: &str = "commands";
 /// ([`STICK_NAMES`]). Sticks unlimited and anti-windup off: a small-perturbation model.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearController {
+    /// Names of the controller states `x_c` (those of [`closed_loop`] plus `governor_int`).
     pub states: Vec<&'static str>,
+    /// `A`, n_c x n_c.
     pub a: DMatrix<f64>,
+    /// `B_m`, n_c x 14: from the measurement increments (SI units of [`MEASUREMENT_NAMES`]).
     pub b_meas: DMatrix<f64>,
+    /// `B_c`, n_c x 6: from the commands (units of [`COMMAND_NAMES`]: m/s, rad/s, rad).
     pub b_cmd: DMatrix<f64>,
+    /// `C`, 5 x n_c: stick and throttle increments (%) from the controller states.
     pub c: DMatrix<f64>,
+    /// `D_m`, 5 x 14: stick and throttle increments (%) from the measurement increments.
     pub d_meas: DMatrix<f64>,
+    /// `D_c`, 5 x 6: stick and throttle increments (%) from the commands.
     pub d_cmd: DMatrix<f64>,
 }
 
@@ -481,6 +491,11 @@ fn plant_operating_point(
 /// must hold `lat long coll ped` (and may hold `tht`); measurements the plant does not have are
 /// held at trim. The plant's own D from the controls enters through the measurements
 /// (`du = C_k x_c + D_m (C_m x + D_um du) + D_c c` is solved for `du`).
+///
+/// # Errors
+/// [`FcsError::Model`] if `plant` is not a consistent linear model or has no `controls` group;
+/// [`FcsError::ModelContent`] if that group lacks one of the four flight controls or the
+/// direct feed-through loop `I - E D_m D_um` is singular.
 pub fn command_response(
     controller: &Controller,
     plant: &lti::LinearModel,

@@ -36,21 +36,36 @@ use crate::FcsError;
 /// The vehicle's measured states (SI; the FMU's inputs of the same names).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Measurements {
+    /// Body-axis velocity u (x forward), m/s (`body.u`).
     pub u_m_per_s: f64,
+    /// Body-axis velocity v (y right), m/s.
     pub v_m_per_s: f64,
+    /// Body-axis velocity w (z down), m/s.
     pub w_m_per_s: f64,
+    /// Roll rate p, rad/s (positive right wing down).
     pub p_rad_per_s: f64,
+    /// Pitch rate q, rad/s (positive nose up).
     pub q_rad_per_s: f64,
+    /// Yaw rate r, rad/s (positive nose right).
     pub r_rad_per_s: f64,
+    /// Roll attitude phi (Euler 3-2-1), rad.
     pub phi_rad: f64,
+    /// Pitch attitude theta (Euler 3-2-1), rad.
     pub theta_rad: f64,
+    /// Heading psi, rad (from north towards east; not wrapped: the heading hold wraps the error).
     pub psi_rad: f64,
-    /// Heading frame: along the heading, to its right, positive up.
+    /// Ground speed in the heading frame along the heading, m/s.
     pub ground_speed_longitudinal_m_per_s: f64,
+    /// Ground speed to the right of the heading, m/s.
     pub ground_speed_lateral_m_per_s: f64,
+    /// Vertical ground speed V_Z, m/s (positive up: rate of climb).
     pub ground_speed_vertical_m_per_s: f64,
+    /// Altitude, m (positive up; checked for finiteness, not used by the law).
     pub altitude_m: f64,
+    /// Main-rotor speed Omega, rad/s (the governor's feedback).
     pub omega_rad_per_s: f64,
+    /// Main-rotor radius R_span, m (the morphing feed-forward's input and a scheduling
+    /// variable).
     pub radius_m: f64,
     /// True airspeed (the scheduling variable of a scheduled inversion).
     pub airspeed_m_per_s: f64,
@@ -95,14 +110,23 @@ impl Measurements {
 /// inversion: increments are taken from the condition actually trimmed (weight, c.g., altitude).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct TrimState {
+    /// Body-axis velocity u at trim, m/s (`trim.body.u`).
     pub u_m_per_s: f64,
+    /// Body-axis velocity v at trim, m/s.
     pub v_m_per_s: f64,
+    /// Body-axis velocity w at trim, m/s (positive down).
     pub w_m_per_s: f64,
+    /// Roll rate p at trim, rad/s.
     pub p_rad_per_s: f64,
+    /// Pitch rate q at trim, rad/s.
     pub q_rad_per_s: f64,
+    /// Yaw rate r at trim, rad/s.
     pub r_rad_per_s: f64,
+    /// Roll attitude phi at trim, rad.
     pub phi_rad: f64,
+    /// Pitch attitude theta at trim, rad.
     pub theta_rad: f64,
+    /// Rotor radius R_span at trim, m.
     pub radius_m: f64,
 }
 
@@ -130,24 +154,30 @@ impl TrimState {
 /// Pilot commands, all increments from trim (zero = hold the trim condition).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Commands {
+    /// Ground-speed command along the heading, m/s (used when the outer loop is on).
     pub ground_speed_longitudinal_m_per_s: f64,
+    /// Ground-speed command to the right of the heading, m/s (outer loop on).
     pub ground_speed_lateral_m_per_s: f64,
-    /// Positive up.
+    /// Vertical-speed command V_Z, m/s (positive up).
     pub vertical_speed_m_per_s: f64,
+    /// Yaw-rate command, rad/s (positive nose right; non-zero releases the heading hold).
     pub yaw_rate_rad_per_s: f64,
-    /// Used when the outer loop is off.
+    /// Roll-attitude command, rad (used when the outer loop is off).
     pub phi_rad: f64,
+    /// Pitch-attitude command, rad (positive nose up; used when the outer loop is off).
     pub theta_rad: f64,
 }
 
 /// Everything the law reads at one instant.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Inputs {
+    /// The vehicle's measured states.
     pub measurements: Measurements,
     /// Trim sticks published by the vehicle (%).
     pub trim: Sticks,
     /// Used by a scheduled inversion only (a fixed model carries its own operating point).
     pub trim_state: TrimState,
+    /// The pilot's commands (increments from trim).
     pub commands: Commands,
 }
 
@@ -160,27 +190,39 @@ pub const N_STATES: usize = 16;
 /// The controller's dynamic states; also used for their rates.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ControllerState {
-    /// `[r, r']` of the roll and pitch filters (rad, rad/s).
+    /// `[r, r']` of the roll filter (dphi reference, rad, and its rate, rad/s).
     pub roll_ref: Vector2<f64>,
+    /// `[r, r']` of the pitch filter (dtheta reference, rad, and its rate, rad/s).
     pub pitch_ref: Vector2<f64>,
-    /// Heave (m/s, up), yaw (rad/s), ground speeds (m/s) references.
+    /// Heave filter reference dV_Z, m/s (positive up).
     pub heave_ref: f64,
+    /// Yaw filter reference dr, rad/s.
     pub yaw_ref: f64,
+    /// Outer-loop filter reference dV_X (along the heading), m/s.
     pub vx_ref: f64,
+    /// Outer-loop filter reference dV_Y (to the right), m/s.
     pub vy_ref: f64,
-    /// Error integrals.
+    /// Integral of the roll error, rad s.
     pub roll_int: f64,
+    /// Integral of the pitch error, rad s.
     pub pitch_int: f64,
+    /// Integral of the V_Z error, m (positive up).
     pub heave_int1: f64,
-    /// Second integral (PII only).
+    /// Second integral of the V_Z error, m s (PII only).
     pub heave_int2: f64,
+    /// Integral of the yaw-rate error, rad.
     pub yaw_int: f64,
+    /// Integral of the V_X error, m.
     pub vx_int: f64,
+    /// Integral of the V_Y error, m.
     pub vy_int: f64,
+    /// Integral of the rotor-speed error `Omega_ref - Omega`, rad.
     pub governor_int: f64,
 }
 
 impl ControllerState {
+    /// The states as a flat array, in the order of the fields (roll `[r, r']`, pitch `[r, r']`,
+    /// heave, yaw, V_X, V_Y references, then the integrals down to the governor's).
     #[must_use]
     pub fn to_array(&self) -> [f64; N_STATES] {
         [
@@ -203,6 +245,7 @@ impl ControllerState {
         ]
     }
 
+    /// The states from a flat array in the order of [`Self::to_array`].
     #[must_use]
     pub fn from_array(a: &[f64; N_STATES]) -> Self {
         Self {
@@ -240,6 +283,8 @@ pub struct Signals {
     pub pseudo_command_vertical_speed: f64,
     /// Outer loop references and errors `[V_X, V_Y]`.
     pub ground_speed_reference: [f64; 2],
+    /// Outer-loop errors `reference - measured` of `[dV_X, dV_Y]`, m/s (zero with the outer loop
+    /// off).
     pub ground_speed_error: [f64; 2],
     /// Rotor-speed error `Omega_ref - Omega`.
     pub omega_error_rad_per_s: f64,
@@ -254,12 +299,14 @@ pub struct Output {
     pub sticks_pct: Sticks,
     /// Which of them is at a limit.
     pub saturated: Sticks<bool>,
+    /// Internal signals of this evaluation.
     pub signals: Signals,
 }
 
 /// One evaluation of the law.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Evaluation {
+    /// The sticks, their saturation and the internal signals.
     pub output: Output,
     /// Rates of the controller states (filters: their state equations; integrators: the error,
     /// or zero while anti-windup holds them).
@@ -273,9 +320,11 @@ pub struct Evaluation {
 /// What a discrete step reports besides the output.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StepReport {
+    /// The output of the step (from the inputs at its start).
     pub output: Output,
     /// Sticks whose saturation episode began at this step (report once per episode).
     pub saturation_began: Sticks<bool>,
+    /// Sticks whose saturation episode ended at this step.
     pub saturation_ended: Sticks<bool>,
     /// The health after this step's output.
     pub health: HealthReport,
@@ -398,6 +447,9 @@ fn check_finite(name: &'static str, value: f64) -> Result<(), FcsError> {
 
 impl Inputs {
     /// Refuses non-finite inputs, naming the first one.
+    ///
+    /// # Errors
+    /// [`FcsError::NonFiniteInput`] with the FMU name of the first input that is not finite.
     pub fn validate(&self) -> Result<(), FcsError> {
         let m = &self.measurements;
         let t = &self.trim;
@@ -548,6 +600,10 @@ struct StickStage {
 
 impl Controller {
     /// A controller with every integrator at zero and every filter at the trim (zero increment).
+    ///
+    /// # Errors
+    /// [`FcsError::Parameter`] when a gain or option is not usable (see [`Gains::validate`],
+    /// [`Options::validate`]).
     pub fn new(
         model: impl Into<ModelSource>,
         gains: Gains,
@@ -576,6 +632,9 @@ impl Controller {
     /// New gains, filter constants and limits while running; the states are kept (a filter's
     /// state is its reference and rate, valid for any constants). The heave compensator and
     /// the outer-loop switch are structural and stay as built.
+    ///
+    /// # Errors
+    /// [`FcsError::Parameter`] as [`Controller::new`]; the controller is unchanged then.
     pub fn set_tuning(&mut self, gains: Gains, options: Options) -> Result<(), FcsError> {
         gains.validate()?;
         options.validate()?;
@@ -617,14 +676,17 @@ impl Controller {
             ModelSource::Scheduled(_) => None,
         }
     }
+    /// The gains and constants in force.
     #[must_use]
     pub fn gains(&self) -> &Gains {
         &self.gains
     }
+    /// The options and limits in force.
     #[must_use]
     pub fn options(&self) -> &Options {
         &self.options
     }
+    /// The filter and integrator states.
     #[must_use]
     pub fn state(&self) -> &ControllerState {
         &self.state
@@ -971,6 +1033,9 @@ impl Controller {
     }
 
     /// The output for the current state and `inputs`, without advancing (initialisation).
+    ///
+    /// # Errors
+    /// [`FcsError::NonFiniteInput`] when an input is not finite.
     pub fn output(&self, inputs: &Inputs) -> Result<Output, FcsError> {
         inputs.validate()?;
         let heading = self.heading_hold_for(inputs);
@@ -981,7 +1046,12 @@ impl Controller {
 
     /// One discrete step of `h_s`: the output from the inputs at the step's start (held over the
     /// step), then the filters advanced exactly with their commands held, the integrators by
-    /// the error held (exact for a held error).
+    /// the error held (exact for a held error). Returns the output with the saturation episodes
+    /// that began or ended and the health after the step.
+    ///
+    /// # Errors
+    /// [`FcsError::StepSize`] when `h_s` is not positive and finite, [`FcsError::NonFiniteInput`]
+    /// when an input is not finite; the controller is unchanged then.
     pub fn step(&mut self, inputs: &Inputs, h_s: f64) -> Result<StepReport, FcsError> {
         if !(h_s.is_finite() && h_s > 0.0) {
             return Err(FcsError::StepSize(h_s));

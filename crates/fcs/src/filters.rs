@@ -23,6 +23,8 @@ pub struct SecondOrderFilter {
 }
 
 impl SecondOrderFilter {
+    /// A filter with the constants `c` (natural frequency, damping); its discretisation is
+    /// formed at the first [`Self::advance`].
     #[must_use]
     pub fn new(c: SecondOrderConstants) -> Self {
         Self {
@@ -78,6 +80,7 @@ pub struct FirstOrderFilter {
 }
 
 impl FirstOrderFilter {
+    /// A filter with time constant `tau_s`, s.
     #[must_use]
     pub fn new(tau_s: f64) -> Self {
         Self {
@@ -87,6 +90,7 @@ impl FirstOrderFilter {
         }
     }
 
+    /// `r'` for the reference `r` and command `c`.
     #[must_use]
     pub fn derivative(&self, r: f64, c: f64) -> f64 {
         (c - r) / self.tau_s

@@ -51,16 +51,22 @@ pub struct GovernorGains {
 /// A second-order command filter r''= omega_n^2 (c - r) - 2 zeta omega_n r'.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SecondOrderConstants {
+    /// Natural frequency omega_n, rad/s (positive).
     pub omega_n_rad_per_s: f64,
+    /// Damping ratio zeta (positive).
     pub zeta: f64,
 }
 
 /// Command-filter constants of every axis.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FilterConstants {
+    /// Roll-attitude filter (default omega_n 2.5 rad/s, zeta 0.8).
     pub roll: SecondOrderConstants,
+    /// Pitch-attitude filter (as roll).
     pub pitch: SecondOrderConstants,
+    /// Time constant of the first-order vertical-speed filter, s (default 2).
     pub heave_tau_s: f64,
+    /// Time constant of the first-order yaw-rate filter, s (default 0.4).
     pub yaw_tau_s: f64,
     /// Outer loop, both ground speeds.
     pub ground_speed_tau_s: f64,
@@ -69,10 +75,16 @@ pub struct FilterConstants {
 /// All gains and constants.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Gains {
+    /// Roll-attitude PID (on the phi error, rad).
     pub roll: PidGains,
+    /// Pitch-attitude PID (on the theta error, rad).
     pub pitch: PidGains,
+    /// Heave PI on the V_Z error (m/s), used with [`HeaveCompensator::Pi`].
     pub heave_pi: PiGains,
+    /// Heave PII on the V_Z error, used with [`HeaveCompensator::Pii`] (the paper's choice
+    /// during morphing).
     pub heave_pii: PiiGains,
+    /// Yaw-rate PI (on the r error, rad/s).
     pub yaw: PiGains,
     /// Heading hold K_psi (1/s): the yaw-rate reference gains `K_psi * wrap(psi_hold - psi)`
     /// while the pilot's yaw-rate command is zero. Zero gives the paper's pure PI on yaw rate.
@@ -80,7 +92,9 @@ pub struct Gains {
     pub yaw_heading_gain_per_s: f64,
     /// Outer loop on V_X and V_Y (the same gains on both).
     pub ground_speed: PiGains,
+    /// RPM governor on the rotor-speed error.
     pub governor: GovernorGains,
+    /// Command-filter constants of every axis.
     pub filters: FilterConstants,
     /// g in B_TRC = [[0 -g],[g 0]].
     pub gravity_m_per_s2: f64,
@@ -164,6 +178,9 @@ fn finite(name: &'static str, value: f64) -> Result<(), FcsError> {
 
 impl Gains {
     /// Checks that every constant is usable: filter constants and gravity positive, gains finite.
+    ///
+    /// # Errors
+    /// [`FcsError::Parameter`] naming the first constant (by its FMU parameter name) that is not.
     pub fn validate(&self) -> Result<(), FcsError> {
         let f = &self.filters;
         positive("filters.roll.omega_n", f.roll.omega_n_rad_per_s)?;
@@ -204,7 +221,9 @@ impl Gains {
 /// The heave compensator: PI, or PII (the paper's choice during morphing).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum HeaveCompensator {
+    /// PI on the V_Z error (FMU value 1).
     Pi,
+    /// PII on the V_Z error (FMU value 2, the default).
     Pii,
 }
 
@@ -232,6 +251,7 @@ impl From<HeaveCompensator> for i32 {
 /// Structural options and references.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Options {
+    /// The heave compensator (structural: kept by [`crate::Controller::set_tuning`]).
     pub heave: HeaveCompensator,
     /// true: the outer loop (TRC / position hold) makes the roll and pitch commands from the
     /// ground-speed commands; false: the pilot's attitude commands go to the inner loop.
@@ -240,8 +260,9 @@ pub struct Options {
     pub anti_windup: bool,
     /// Rotor-speed reference of the governor (UH-60A nominal 27.0 rad/s, 258 rpm).
     pub omega_ref_rad_per_s: f64,
-    /// Stick and throttle limits, %.
+    /// Lower limit of every stick and the throttle, % (default 0).
     pub stick_min_pct: f64,
+    /// Upper limit of every stick and the throttle, % (default 100; above `stick_min_pct`).
     pub stick_max_pct: f64,
     /// Bounds of the health output.
     pub health: HealthLimits,
@@ -262,6 +283,12 @@ impl Default for Options {
 }
 
 impl Options {
+    /// Checks the options: rotor-speed reference positive, stick limits finite and ordered,
+    /// health bounds positive.
+    ///
+    /// # Errors
+    /// [`FcsError::Parameter`] naming the first option (by its FMU parameter name) that is not
+    /// usable.
     pub fn validate(&self) -> Result<(), FcsError> {
         positive("governor.omegaRef", self.omega_ref_rad_per_s)?;
         finite("limits.stickMin", self.stick_min_pct)?;

@@ -49,6 +49,10 @@ impl Default for HealthLimits {
 }
 
 impl HealthLimits {
+    /// Checks that every bound is positive and finite.
+    ///
+    /// # Errors
+    /// [`FcsError::Parameter`] naming the first bound (by its FMU parameter name) that is not.
     pub fn validate(&self) -> Result<(), FcsError> {
         for (name, v) in [
             ("health.saturationTime", self.saturation_time_s),
@@ -77,10 +81,16 @@ impl HealthLimits {
 /// What the health output says (the FMU's Integer `health.code`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum HealthCode {
+    /// 0: healthy.
     #[default]
     Ok = 0,
+    /// 1: a stick or the throttle held at its limit beyond [`HealthLimits::saturation_time_s`].
     StickSaturation = 1,
+    /// 2: a tracking error (attitude, vertical speed, yaw rate, or ground speed with the outer
+    /// loop on) beyond its bound.
     TrackingError = 2,
+    /// 3: the measured airspeed or radius outside what the inversion model covers, beyond its
+    /// margin.
     OutsideModel = 3,
 }
 
@@ -96,13 +106,17 @@ pub const STICK_NAMES: Sticks<&str> = Sticks::new(
 /// The health checks' memory: how long each stick has been at its limit.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct HealthMonitor {
+    /// Time each stick (and the throttle) has been at its limit without a break, s (0 when not
+    /// at a limit).
     pub saturated_for_s: Sticks,
+    /// The code of the last update.
     pub code: HealthCode,
 }
 
 /// One step's verdict.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HealthReport {
+    /// The verdict of this step (the first condition that holds, in the module's order).
     pub code: HealthCode,
     /// Why, in one line (empty when healthy).
     pub reason: String,

@@ -14,21 +14,32 @@ use nalgebra::{Matrix2, Matrix4, SMatrix, SVector, Vector2, Vector4};
 
 use crate::FcsError;
 
+/// A vector over the reduced states (canonical order, [`STATE_NAMES`]).
 pub type Vector8 = SVector<f64, 8>;
+/// A matrix over the reduced states (e.g. the plant's `A`).
 pub type Matrix8 = SMatrix<f64, 8, 8>;
+/// One row per controlled axis (roll, pitch, heave, yaw) over the reduced states.
 pub type Matrix4x8 = SMatrix<f64, 4, 8>;
 
 /// Canonical state names, in order.
 pub const STATE_NAMES: [&str; 8] = ["u", "v", "w", "p", "q", "r", "phi", "theta"];
 /// Index of each state in the canonical order.
 pub mod idx {
+    /// Body-axis velocity u (x forward), m/s.
     pub const U: usize = 0;
+    /// Body-axis velocity v (y right), m/s.
     pub const V: usize = 1;
+    /// Body-axis velocity w (z down), m/s.
     pub const W: usize = 2;
+    /// Roll rate p, rad/s.
     pub const P: usize = 3;
+    /// Pitch rate q, rad/s.
     pub const Q: usize = 4;
+    /// Yaw rate r, rad/s.
     pub const R: usize = 5;
+    /// Roll attitude phi, rad.
     pub const PHI: usize = 6;
+    /// Pitch attitude theta, rad.
     pub const THETA: usize = 7;
 }
 
@@ -42,6 +53,7 @@ const CONTROL_NAMES: [&[&str]; 4] = [
 
 /// Name of the input group holding the pilot controls (u1) and the rotor radius (u2).
 pub const CONTROLS_GROUP: &str = "controls";
+/// Name of the input group holding the rotor radius R_span (u2, m): exactly one input.
 pub const RADIUS_GROUP: &str = "radius";
 
 /// Body velocity in the heading frame (x along the heading, y right, z down) for attitude
@@ -62,8 +74,11 @@ pub const MIN_RCOND: f64 = 1e-12;
 /// The reduced plant's matrices in the canonical order: `x_r' = A dx + B1 du1r + B2 du2`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlantMatrices {
+    /// `A`: state derivatives per state increment (canonical order).
     pub a: Matrix8,
+    /// `B1`: state derivatives per flight-control increment (lat, long, coll, ped), per %.
     pub b1: SMatrix<f64, 8, 4>,
+    /// `B2`: state derivatives per rotor-radius increment, per m.
     pub b2: Vector8,
 }
 
@@ -137,8 +152,11 @@ impl PlantMatrices {
 /// Where the increments are taken from: trim state (canonical order), radius and controls.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OperatingPoint {
+    /// Trim state `[u v w p q r phi theta]` (m/s, rad/s, rad).
     pub x_trim: Vector8,
+    /// Trim rotor radius R_span, m.
     pub radius_trim_m: f64,
+    /// Trim flight controls (lat, long, coll, ped), %.
     pub controls_trim_pct: Vector4<f64>,
 }
 
@@ -163,24 +181,35 @@ impl OperatingPoint {
 /// The precomputed inversion and everything else the law needs from the model.
 #[derive(Debug, Clone, PartialEq)]
 pub struct InversionModel {
+    /// The plant's `A` (see [`PlantMatrices::a`]).
     pub a: Matrix8,
+    /// The plant's `B1`, per % of each flight control.
     pub b1: SMatrix<f64, 8, 4>,
+    /// The plant's `B2`, per m of rotor radius.
     pub b2: Vector8,
-    /// `M^-1`, `M^-1 N`, `M^-1 F`.
+    /// `M^-1`: flight-control increments (%) per pseudo-command (rows lat, long, coll, ped;
+    /// columns roll, pitch, heave, yaw).
     pub m_inv: Matrix4<f64>,
+    /// `M^-1 N`: flight-control increments per state increment (the free-response cancellation).
     pub m_inv_n: Matrix4x8,
+    /// `M^-1 F`: flight-control increments per m of radius increment (the morphing
+    /// feed-forward).
     pub m_inv_f: Vector4<f64>,
     /// Rows `C_i A` of phi and theta: the model's prediction of phi' and theta' (valid as the
     /// attitudes have relative degree 2, `C_i B1r = 0`).
     pub attitude_rate_rows: SMatrix<f64, 2, 8>,
     /// `[[X_u X_v],[Y_u Y_v]]`.
     pub a_trc: Matrix2<f64>,
-    /// Trim state (canonical order), radius and controls.
+    /// Trim state (canonical order): m/s, rad/s, rad.
     pub x_trim: Vector8,
+    /// Trim rotor radius R_span, m.
     pub radius_trim_m: f64,
+    /// Trim flight controls (lat, long, coll, ped), %.
     pub controls_trim_pct: Vector4<f64>,
     /// Trim ground speeds in the heading frame (V_Z positive up).
     pub ground_speed_trim_m_per_s: (f64, f64, f64),
+    /// The model's operating-point description (for logs; empty for a re-trimmed or
+    /// interpolated model).
     pub description: String,
 }
 
@@ -190,11 +219,22 @@ fn content(msg: String) -> FcsError {
 
 impl InversionModel {
     /// Reads a model JSON (the `lti::LinearModel` format) and precomputes the inversion.
+    ///
+    /// # Errors
+    /// [`FcsError::Model`] if the text is not a valid linear model, else as
+    /// [`InversionModel::from_linear_model`].
     pub fn from_json(text: &str) -> Result<Self, FcsError> {
         Self::from_linear_model(&LinearModel::from_json(text)?)
     }
 
-    /// Precomputes the inversion from the 8-state reduced model.
+    /// Precomputes the inversion from the 8-state reduced model (states in any order, found by
+    /// name; controls by the names of [`CONTROLS_GROUP`], or by position when it has four).
+    ///
+    /// # Errors
+    /// [`FcsError::Model`] if the model is not consistent or lacks a state or input group;
+    /// [`FcsError::ModelContent`] if it has other than 8 states, a control is missing, the radius
+    /// group has other than one input, or the operating point has no state trim; then as
+    /// [`InversionModel::from_parts`].
     pub fn from_linear_model(model: &LinearModel) -> Result<Self, FcsError> {
         model.validate()?;
         if model.n_states() != 8 {
@@ -258,6 +298,11 @@ impl InversionModel {
 
     /// The inversion of `plant` about the operating point `trim`. Refuses non-finite numbers and
     /// a singular control matrix (reciprocal condition at or below 1e-12).
+    ///
+    /// # Errors
+    /// [`FcsError::ModelContent`] for non-finite numbers in `plant` or `trim`;
+    /// [`FcsError::SingularInversion`] when the control matrix is singular or too badly
+    /// conditioned.
     pub fn from_parts(
         plant: &PlantMatrices,
         trim: &OperatingPoint,

@@ -29,10 +29,15 @@ pub const FORMAT_VERSION: u32 = 1;
 /// The schedule file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ScheduleFile {
+    /// Layout version; [`FORMAT_VERSION`] is the one read.
     pub format_version: u32,
+    /// How the schedule was made (for logs).
     pub description: String,
+    /// Airspeed axis of the grid, m/s (true airspeed, strictly increasing).
     pub airspeed_m_per_s: Vec<f64>,
+    /// Rotor-radius axis R_span of the grid, m (strictly increasing).
     pub radius_m: Vec<f64>,
+    /// One 8-state reduced model per grid point, airspeed-major (`models[i * n_radius + j]`).
     pub models: Vec<LinearModel>,
     /// The radius range the schedule is designed to fly, m, where it is wider than the radius
     /// axis: the plant is held at the axis ends beyond them, and within this range that hold is
@@ -42,6 +47,11 @@ pub struct ScheduleFile {
 }
 
 impl ScheduleFile {
+    /// The file as JSON text (the format [`ModelSchedule::from_json`] reads).
+    ///
+    /// # Errors
+    /// [`FcsError::ModelContent`] if serialisation fails (a model holds a number JSON cannot
+    /// write).
     pub fn to_json(&self) -> Result<String, FcsError> {
         serde_json::to_string(self).map_err(|e| FcsError::ModelContent(e.to_string()))
     }
@@ -66,9 +76,13 @@ fn locate(axis: &[f64], x: f64) -> (usize, f64) {
 /// A measured condition and the ranges a model covers.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Coverage {
+    /// The measured true airspeed, m/s.
     pub airspeed_m_per_s: f64,
+    /// Airspeeds the model covers, m/s (low, high; infinite ends where one model serves all).
     pub airspeed_range_m_per_s: (f64, f64),
+    /// The measured rotor radius R_span, m.
     pub radius_m: f64,
+    /// Radii the model serves, m (low, high; the served range where the schedule states one).
     pub radius_range_m: (f64, f64),
 }
 
@@ -123,6 +137,10 @@ fn check_axis(name: &str, axis: &[f64]) -> Result<(), FcsError> {
 
 impl ModelSchedule {
     /// Reads a schedule file's text.
+    ///
+    /// # Errors
+    /// [`FcsError::ModelContent`] if the text is not a schedule file, or as
+    /// [`ModelSchedule::from_file`].
     pub fn from_json(text: &str) -> Result<Self, FcsError> {
         let file: ScheduleFile =
             serde_json::from_str(text).map_err(|e| content(format!("schedule file: {e}")))?;
@@ -130,6 +148,12 @@ impl ModelSchedule {
     }
 
     /// Checks the grid and builds (and checks) every grid point's inversion.
+    ///
+    /// # Errors
+    /// [`FcsError::ModelContent`] for an unknown format version, an empty, non-finite or not
+    /// strictly increasing axis, a served radius range that is not finite or does not hold the
+    /// radius axis, a model count other than the grid's, or a grid model whose inversion fails
+    /// (the message names the point and the reason).
     pub fn from_file(file: &ScheduleFile) -> Result<Self, FcsError> {
         if file.format_version != FORMAT_VERSION {
             return Err(content(format!(
@@ -178,19 +202,26 @@ impl ModelSchedule {
         })
     }
 
+    /// The airspeed axis, m/s.
     #[must_use]
     pub fn airspeeds_m_per_s(&self) -> &[f64] {
         &self.airspeed_m_per_s
     }
+    /// The rotor-radius axis, m.
     #[must_use]
     pub fn radii_m(&self) -> &[f64] {
         &self.radius_m
     }
+    /// The file's description.
     #[must_use]
     pub fn description(&self) -> &str {
         &self.description
     }
     /// The grid model at airspeed index `i`, radius index `j`.
+    ///
+    /// # Panics
+    /// If `i * n_radius + j` is beyond the grid (`j` is not checked against its axis alone:
+    /// keep both indices within their axes).
     #[must_use]
     pub fn grid_model(&self, i: usize, j: usize) -> &InversionModel {
         &self.models[i * self.radius_m.len() + j]
