@@ -52,7 +52,7 @@ pub struct Measurements {
     pub phi_rad: f64,
     /// Pitch attitude theta (Euler 3-2-1), rad.
     pub theta_rad: f64,
-    /// Heading psi, rad (from north towards east; not wrapped: the heading hold wraps the error).
+    /// Heading psi, rad (from north towards east; any branch: the heading hold wraps the error).
     pub psi_rad: f64,
     /// Ground speed in the heading frame along the heading, m/s.
     pub ground_speed_longitudinal_m_per_s: f64,

@@ -44,8 +44,7 @@ pub mod jacobian {
     /// The first error `f` returns; no Jacobian is returned then.
     ///
     /// # Panics
-    /// If `u_ref` is shorter than `p.input_step`, or `f` or `orbit` index beyond the lengths they
-    /// are given.
+    /// If `u_ref` is shorter than `p.input_step`.
     pub fn averaged<E>(
         p: &Perturbation<'_>,
         u_ref: &[f64],

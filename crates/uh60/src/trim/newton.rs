@@ -91,8 +91,8 @@ fn scaled_norm(r: &[f64], scale: &[f64]) -> f64 {
 /// The first error `f` returns.
 ///
 /// # Panics
-/// If a vector of `opts` has fewer entries than `x0` (per unknown) or than the residual
-/// (`residual_scale` sets the residual count).
+/// If `jacobian_step`, `max_step` or `upper` has fewer entries than `x0` (`residual_scale` sets
+/// the number of residuals `f` writes).
 pub fn solve<E>(
     mut f: impl FnMut(&[f64], &mut [f64]) -> Result<(), E>,
     x0: &[f64],

@@ -160,8 +160,9 @@ pub struct TrimResult {
 /// turns it into [`TrimError::NoTrim`].
 #[derive(Debug, thiserror::Error)]
 pub enum TrimError {
-    /// The request cannot be trimmed for (airspeed negative or not finite, radius not positive);
-    /// the text names the value.
+    /// The request cannot be trimmed for: airspeed negative or not finite, radius not positive,
+    /// no angle of attack giving the flight-path angle at an iterate's attitude, or no trim pass
+    /// allowed (`TrimOptions::max_passes` zero); the text says which.
     #[error("invalid trim request: {0}")]
     InvalidRequest(String),
     /// No trim at the condition, and why.
