@@ -541,6 +541,9 @@ def main(argv: list[str] | None = None) -> int:
     from spanmorph_runner import acceptance
 
     acceptance.add_parser(sub)
+    from spanmorph_runner.campaign import command as campaign
+
+    campaign.add_parser(sub)
     a = p.parse_args(argv)
     a.ssp, a.out = a.ssp.resolve(), a.out.resolve()  # fmpy needs absolute resource URIs
     try:

@@ -338,15 +338,21 @@ def parse(raw: dict, source: Path, base: Path | None = None) -> ScenarioFile:
     return sc
 
 
-def load(path: Path, overrides: dict[str, object] | None = None) -> ScenarioFile:
-    """Read and check a scenario file; `overrides` (dotted key -> value) replace its keys."""
+def read_toml(path: Path) -> dict:
+    """A TOML file's tables, or ScenarioError naming the file (unreadable, not TOML)."""
     path = Path(path)
     try:
-        raw = tomllib.loads(path.read_text())
+        return tomllib.loads(path.read_text())
     except OSError as e:
         raise ScenarioError(path, [Problem("", f"cannot read: {e.strerror}")]) from e
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
         raise ScenarioError(path, [Problem("", f"not valid TOML: {e}")]) from e
+
+
+def load(path: Path, overrides: dict[str, object] | None = None) -> ScenarioFile:
+    """Read and check a scenario file; `overrides` (dotted key -> value) replace its keys."""
+    path = Path(path)
+    raw = read_toml(path)
     for dotted, value in (overrides or {}).items():
         apply_override(raw, dotted, value)
     try:

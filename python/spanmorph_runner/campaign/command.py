@@ -1,0 +1,260 @@
+"""`python -m spanmorph_runner campaign FILE.toml [--workers N | --scheduler ADDRESS] --out DIR`.
+
+Without `--scheduler` a LocalCluster of N worker processes (one thread each) is started; with it
+the flights go to that cluster. Every flight is one task; its row joins DIR/runs.parquet as it
+arrives. A flight that fails, departs or passes its time limit, and one whose worker dies, is a
+row with its reason; the campaign goes on. Run again, the flights already in runs.parquet (by run
+id) are skipped. Ctrl-C stops it with every row that arrived written (exit 130).
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import logging
+import os
+import sys
+import tempfile
+import time
+import uuid
+from pathlib import Path
+
+from spanmorph_runner.campaign import definition, figures, store, task
+from spanmorph_runner.ssp import read_ssp
+
+EXIT_USAGE, EXIT_INTERRUPTED = 2, 130
+# The scheduler's settings a campaign relies on (a LocalCluster gets them; a scheduler started by
+# hand needs them in its environment, docs/campaigns.md): a task whose worker dies is not given
+# to another worker (a flight that kills its worker would kill them all in turn) but becomes a
+# row, and a worker holds only the flight it is flying (a queued one would die with it).
+SCHEDULER_CONFIG = {
+    "distributed.scheduler.allowed-failures": 0,
+    "distributed.scheduler.worker-saturation": 1.0,
+}
+# A flight stopped by no progress callback (a call into an FMU that never returns): its worker
+# is restarted this long after the flight's own limit.
+HUNG_GRACE_S = 60.0
+WATCH_EVERY_S = 5.0
+
+
+def add_parser(sub) -> None:
+    c = sub.add_parser(
+        "campaign",
+        help="a sweep / Monte Carlo campaign on dask -> DIR/runs.parquet and its figures",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    c.add_argument("file", type=Path, help="the campaign file (docs/campaigns.md)")
+    where = c.add_mutually_exclusive_group()
+    where.add_argument(
+        "--workers", type=int, help="worker processes of the local cluster (default: the cores)"
+    )
+    where.add_argument(
+        "--scheduler", metavar="ADDRESS", help="a running dask scheduler (tcp://host:8786)"
+    )
+    c.add_argument(
+        "--out",
+        dest="campaign_out",
+        type=Path,
+        metavar="DIR",
+        help="results folder (default: <results>/<campaign name>)",
+    )
+    c.add_argument("--stop", type=float, help="stop time of every flight, s (over the file's)")
+    c.add_argument(
+        "--dashboard",
+        default=":8787",
+        metavar="ADDRESS",
+        help="the local cluster's dashboard (default %(default)s; :0 any free port)",
+    )
+    c.add_argument("--progress", action="store_true", help="progress bar even when not a terminal")
+    c.add_argument("--no-figures", action="store_true")
+    c.set_defaults(func=_cmd_campaign)
+
+
+def _cmd_campaign(a: argparse.Namespace) -> int:
+    if a.workers is not None and a.workers < 1:
+        print("error: --workers: >= 1", file=sys.stderr)
+        return EXIT_USAGE
+    if not a.ssp.is_file():
+        print(f"error: {a.ssp} missing: run `cargo run --release --bin pack`", file=sys.stderr)
+        return 1
+    with tempfile.TemporaryDirectory() as tmp:
+        camp = definition.load(a.file, read_ssp(a.ssp), Path(tmp), a.stop)
+    out = (a.campaign_out or a.out / camp.name).resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    table = store.RunsTable(out)
+    done = table.done_ids()
+    todo = [f for f in camp.flights if f.run_id not in done]
+    dup = f" ({camp.duplicates} repeated flights dropped)" if camp.duplicates else ""
+    print(
+        f"{camp.name}: {len(camp.flights)} flights{dup}, {len(camp.flights) - len(todo)} "
+        f"already in {table.path}, {len(todo)} to fly",
+        file=sys.stderr,
+    )
+    interrupted = False
+    if todo:
+        try:
+            _fly(a, camp, todo, table)
+        except KeyboardInterrupt:
+            interrupted = True
+        finally:
+            table.write()
+    frame = table.frame()
+    counts = {s: int((frame["status"] == s).sum()) for s in store.STATUSES}
+    print(f"{camp.name}: " + ", ".join(f"{n} {s}" for s, n in counts.items()) + f" -> {table.path}")
+    if interrupted:
+        print(
+            f"interrupted: {frame.height} rows in {table.path}; run again to fly the rest",
+            file=sys.stderr,
+        )
+        return EXIT_INTERRUPTED
+    if not a.no_figures:
+        for png in figures.write(frame, camp, out):
+            print(f"wrote {png}")
+    return 0
+
+
+def _start(a: argparse.Namespace):
+    """(client, cluster or None): a LocalCluster of worker processes, or the given scheduler's."""
+    import dask
+    from distributed import Client, LocalCluster
+
+    if a.scheduler:
+        try:
+            client = Client(a.scheduler, timeout="30s")
+            client.wait_for_workers(1, timeout=120)
+        except (OSError, TimeoutError) as e:
+            raise RuntimeError(f"--scheduler {a.scheduler}: {e}") from e
+        return client, None
+    dask.config.set(SCHEDULER_CONFIG)
+    cluster = LocalCluster(
+        n_workers=a.workers or os.cpu_count() or 1,
+        threads_per_worker=1,
+        processes=True,
+        dashboard_address=a.dashboard,
+        silence_logs=logging.ERROR,
+    )
+    return Client(cluster), cluster
+
+
+def _fly(a: argparse.Namespace, camp: definition.Campaign, todo, table: store.RunsTable) -> None:
+    from distributed import as_completed
+
+    client, cluster = _start(a)
+    bar = Bar(len(todo), sys.stderr.isatty() or a.progress)
+    try:
+        workers = len(client.scheduler_info()["workers"])
+        print(
+            f"dashboard: {client.dashboard_link} ({workers} workers at "
+            f"{client.scheduler.address})",
+            file=sys.stderr,
+        )
+        ssp_bytes = a.ssp.read_bytes()
+        sha = hashlib.sha256(ssp_bytes).hexdigest()
+        blob = client.scatter(ssp_bytes, broadcast=True)
+        tag = uuid.uuid4().hex[:6]
+        futures = {
+            client.submit(
+                task.fly,
+                blob,
+                sha,
+                f.run_id,
+                f.scenario,
+                f.stop_s,
+                camp.step_s,
+                camp.timeout_s,
+                key=f"flight-{f.run_id}-{tag}",
+                pure=False,
+            ): f
+            for f in todo
+        }
+        watch = Watchdog(client, camp.timeout_s + HUNG_GRACE_S)
+        pending = as_completed(futures)
+        while not pending.is_empty():
+            batch = pending.next_batch(block=False)
+            if not batch:
+                watch.check()
+                time.sleep(0.2)
+                continue
+            for fut in batch:
+                f = futures.pop(fut)
+                row = _row(fut, f, watch.hung.get(fut.key))
+                table.add(row | {"index": f.index} | f.inputs)
+                bar.update(row["status"])
+    finally:
+        bar.close()
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def _row(fut, f: definition.Flight, hung: str | None) -> dict:
+    """The row a finished task gives: its own, or the reason it gave none."""
+    from distributed.scheduler import KilledWorker
+
+    if fut.status == "finished":
+        return fut.result()
+    exc = fut.exception() if fut.status == "error" else None
+    if isinstance(exc, KilledWorker):
+        reason = hung or f"the worker flying it died: {task.one_line(exc)}"
+    elif exc is not None:
+        reason = f"error in the worker: {type(exc).__name__}: {task.one_line(exc)}"
+    else:
+        reason = f"no result ({fut.status})"
+    return task.failed_row(f.run_id, reason)
+
+
+class Watchdog:
+    """Restarts the worker of a flight that has been running `limit_s` (one its own time limit
+    could not stop: a call into an FMU that never returns); its row then says so."""
+
+    def __init__(self, client, limit_s: float):
+        self.client, self.limit_s = client, limit_s
+        self.seen: dict[str, float] = {}
+        self.hung: dict[str, str] = {}
+        self.checked = time.monotonic()
+
+    def check(self) -> None:
+        now = time.monotonic()
+        if now - self.checked < WATCH_EVERY_S:
+            return
+        self.checked = now
+        for worker, keys in self.client.processing().items():
+            for key in keys:
+                t = self.seen.setdefault(key, now)
+                if now - t > self.limit_s and key not in self.hung:
+                    self.hung[key] = (
+                        f"timed out: no result after {self.limit_s:g} s of wall time "
+                        f"(worker {worker} restarted)"
+                    )
+                    self.client.restart_workers([worker], raise_for_error=False)
+
+
+class Bar:
+    """The progress bar on stderr: done of total, ok / departed / failed, flights per minute."""
+
+    def __init__(self, total: int, enabled: bool):
+        from tqdm import tqdm
+
+        self.counts = dict.fromkeys(store.STATUSES, 0)
+        self.t0 = time.monotonic()
+        self.bar = tqdm(
+            total=total,
+            unit="flight",
+            file=sys.stderr,
+            disable=not enabled,
+            dynamic_ncols=True,
+            bar_format="{l_bar}{bar}| {n_fmt}/{total_fmt} [{elapsed}<{remaining}] {postfix}",
+        )
+
+    def update(self, status: str) -> None:
+        self.counts[status] += 1
+        per_min = 60.0 * sum(self.counts.values()) / max(time.monotonic() - self.t0, 1e-9)
+        self.bar.set_postfix_str(
+            ", ".join(f"{n} {s}" for s, n in self.counts.items()) + f", {per_min:.1f}/min",
+            refresh=False,
+        )
+        self.bar.update(1)
+
+    def close(self) -> None:
+        self.bar.close()

@@ -1,0 +1,68 @@
+"""runs.parquet: one row per flight, written whole to a temporary file and renamed over the old
+one, so a reader (or a campaign stopped by Ctrl-C or a kill) only ever sees a complete table.
+Rows are written as they arrive, at most once per `every_s` (a table of 10^5 rows rewritten per
+row would cost more than the flights), and always when the campaign ends or is interrupted.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from pathlib import Path
+
+import polars as pl
+
+from spanmorph_runner.campaign.task import METRICS
+
+FILE = "runs.parquet"
+# The columns every row has besides the varied inputs, with their types (a column that is null
+# in every row so far still has its type).
+SCHEMA = (
+    {"run_id": pl.String, "index": pl.Int64, "status": pl.String, "reason": pl.String}
+    | dict.fromkeys(METRICS, pl.Float64)
+    | {
+        "controller_health_ok": pl.Boolean,
+        "init_wall_s": pl.Float64,
+        "stepping_wall_s": pl.Float64,
+        "wall_s": pl.Float64,
+        "worker": pl.String,
+    }
+)
+STATUSES = ("ok", "departed", "failed")
+
+
+class RunsTable:
+    def __init__(self, folder: Path, every_s: float = 1.0):
+        self.path = Path(folder) / FILE
+        self.every_s = every_s
+        self.old = pl.read_parquet(self.path) if self.path.is_file() else None
+        self.new: list[dict] = []
+        self.written_at = 0.0
+        self.dirty = False
+
+    def done_ids(self) -> set[str]:
+        return set(self.old["run_id"]) if self.old is not None else set()
+
+    def add(self, row: dict) -> None:
+        self.new.append(row)
+        self.dirty = True
+        if time.monotonic() - self.written_at >= self.every_s:
+            self.write()
+
+    def frame(self) -> pl.DataFrame:
+        frames = [] if self.old is None else [self.old]
+        if self.new:
+            schema = {k: v for k, v in SCHEMA.items()}
+            frames.append(pl.DataFrame(self.new, schema_overrides=schema, infer_schema_length=None))
+        if not frames:
+            return pl.DataFrame(schema=SCHEMA)
+        return pl.concat(frames, how="diagonal_relaxed")
+
+    def write(self) -> None:
+        """The whole table to `runs.parquet.part`, then renamed over `runs.parquet`."""
+        if not self.dirty:
+            return
+        part = self.path.with_name(f"{FILE}.{os.getpid()}.part")
+        self.frame().write_parquet(part)
+        part.replace(self.path)
+        self.written_at, self.dirty = time.monotonic(), False
