@@ -132,7 +132,8 @@ def _start(a: argparse.Namespace):
         threads_per_worker=1,
         processes=True,
         dashboard_address=a.dashboard,
-        silence_logs=logging.ERROR,
+        # the rows carry every flight's reason; the workers' own log lines would bury the bar
+        silence_logs=logging.CRITICAL,
     )
     return Client(cluster), cluster
 
@@ -145,8 +146,7 @@ def _fly(a: argparse.Namespace, camp: definition.Campaign, todo, table: store.Ru
     try:
         workers = len(client.scheduler_info()["workers"])
         print(
-            f"dashboard: {client.dashboard_link} ({workers} workers at "
-            f"{client.scheduler.address})",
+            f"dashboard: {client.dashboard_link} ({workers} workers at {client.scheduler.address})",
             file=sys.stderr,
         )
         ssp_bytes = a.ssp.read_bytes()
@@ -244,7 +244,7 @@ class Bar:
             file=sys.stderr,
             disable=not enabled,
             dynamic_ncols=True,
-            bar_format="{l_bar}{bar}| {n_fmt}/{total_fmt} [{elapsed}<{remaining}] {postfix}",
+            bar_format="{l_bar}{bar}| {n_fmt}/{total_fmt} [{elapsed}<{remaining}{postfix}]",
         )
 
     def update(self, status: str) -> None:

@@ -143,13 +143,16 @@ def _flatten(table: dict, leaf=lambda v: not isinstance(v, dict), prefix: str = 
 
 
 def _is_distribution(v) -> bool:
-    return not isinstance(v, dict) or any(k in DISTRIBUTIONS for k in v)
+    """A [random] value: "integer" or a table of numbers ({ uniform = [a, b] }), where a table of
+    tables is a dotted key's nesting."""
+    return not isinstance(v, dict) or not all(isinstance(x, dict) for x in v.values())
 
 
 class _Reader:
     def __init__(self, source: Path):
         self.source = source
         self.problems: list[Problem] = []
+        self.random_keys: list[str] = []
 
     def bad(self, key: str, reason: str) -> None:
         if Problem(key, reason) not in self.problems:
@@ -208,6 +211,7 @@ class _Reader:
         fields = {k: v for k, v in raw.items() if k not in ("n", "seed")}
         draws = []
         for k, v in _flatten(fields, _is_distribution):
+            self.random_keys.append(k)
             d = self.draw(k, v)
             if d is not None:
                 draws.append(d)
@@ -284,7 +288,9 @@ class _Checker:
             return sc
         except ScenarioError as e:
             for p in e.problems:
-                if p.key in values:
+                if p.key in values and p.reason.startswith("unknown key"):
+                    key = f"{where[p.key]} {p.key}"
+                elif p.key in values:
                     key = f"{where[p.key]} {p.key} = {values[p.key]!r}"
                 else:
                     key = f"{p.key} (base {self.base.name})" if p.key else f"base {self.base.name}"
@@ -310,14 +316,16 @@ def load(
             close = difflib.get_close_matches(k, TABLES, n=1)
             hint = f" (did you mean [{close[0]}]?)" if close else ""
             r.bad(f"[{k}]", f"unknown table{hint}; a campaign has [campaign], [sweep], [random]")
-    head = r.campaign_table(raw.get("campaign", {}) if isinstance(raw.get("campaign"), dict) else {})
+    head = r.campaign_table(
+        raw.get("campaign", {}) if isinstance(raw.get("campaign"), dict) else {}
+    )
     sweep = r.sweep_table(raw["sweep"]) if "sweep" in raw else {}
     draws, n, seed = r.random_table(raw["random"]) if "random" in raw else ((), 1, 0)
     if "sweep" not in raw and "random" not in raw:
         r.bad("", "nothing to vary: give a [sweep] table, a [random] table or both")
-    for d in draws:
-        if d.key in sweep:
-            r.bad(f"[random] {d.key}", "also in [sweep]: vary a key in one table")
+    for k in r.random_keys:
+        if k in sweep:
+            r.bad(f"[random] {k}", "also in [sweep]: vary a key in one table")
     base = None
     if "base" in head:
         base = _base_path(head["base"], path)

@@ -63,7 +63,9 @@ def carpet(rows: pl.DataFrame, camp, path: Path) -> Path:
     fig.colorbar(im, ax=ax, label="maximum altitude loss, ft (worst of the cell)")
     for i in range(len(ys)):
         for j in range(len(xs)):
-            text = "-" if total[i, j] == 0 else ("" if np.isnan(worst[i, j]) else f"{worst[i, j]:.1f}")
+            text = (
+                "-" if total[i, j] == 0 else ("" if np.isnan(worst[i, j]) else f"{worst[i, j]:.1f}")
+            )
             if bad[i, j]:
                 text += f"\n{bad[i, j]} of {total[i, j]} out"
             light = not np.isnan(worst[i, j]) and worst[i, j] < np.nanmean(worst)
@@ -73,8 +75,9 @@ def carpet(rows: pl.DataFrame, camp, path: Path) -> Path:
     ax.set_xlabel(_label(kx))
     ax.set_ylabel(_label(ky))
     per_cell = rows.height // max(1, len(xs) * len(ys))
-    ax.set_title(f"{_title(camp, rows)}\n{per_cell} flights per cell; 'out': departed or failed",
-                 fontsize=9)
+    ax.set_title(
+        f"{_title(camp, rows)}\n{per_cell} flights per cell; 'out': departed or failed", fontsize=9
+    )
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -90,9 +93,11 @@ def _value(rows: pl.DataFrame, key: str, x):
 def line(rows: pl.DataFrame, camp, path: Path) -> Path:
     (k,) = camp.swept
     ok = rows.filter(pl.col("status") == "ok")
-    g = ok.group_by(k).agg(
-        pl.col(LOSS).max().alias("worst"), pl.col(LOSS).median().alias("median")
-    ).sort(k)
+    g = (
+        ok.group_by(k)
+        .agg(pl.col(LOSS).max().alias("worst"), pl.col(LOSS).median().alias("median"))
+        .sort(k)
+    )
     out = rows.filter(pl.col("status") != "ok")
     fig, ax = plt.subplots(figsize=(6.5, 4.0))
     ax.plot(g[k], g["worst"], "o-", label="worst")
@@ -131,8 +136,9 @@ def monte_carlo(rows: pl.DataFrame, camp, path: Path) -> Path:
         ax.set_xlabel(f"{_label(d.key)} ({d.kind} {d.lo:g} to {d.hi:g})")
         ax.set_ylabel("maximum altitude loss, ft")
         ax.grid(True, alpha=0.3)
-    fig.suptitle(f"{_title(camp, rows)} ({camp.n} draws per sweep point, seed {camp.seed})",
-                 fontsize=9)
+    fig.suptitle(
+        f"{_title(camp, rows)} ({camp.n} draws per sweep point, seed {camp.seed})", fontsize=9
+    )
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -50,13 +50,24 @@ class RunsTable:
             self.write()
 
     def frame(self) -> pl.DataFrame:
+        """Every row, old and new: run id and index first, then the varied inputs, then the
+        outcome (SCHEMA's columns)."""
         frames = [] if self.old is None else [self.old]
         if self.new:
-            schema = {k: v for k, v in SCHEMA.items()}
-            frames.append(pl.DataFrame(self.new, schema_overrides=schema, infer_schema_length=None))
+            new = pl.DataFrame(self.new, infer_schema_length=None)
+            frames.append(
+                new.with_columns(pl.col(k).cast(v) for k, v in SCHEMA.items() if k in new.columns)
+            )
         if not frames:
             return pl.DataFrame(schema=SCHEMA)
-        return pl.concat(frames, how="diagonal_relaxed")
+        df = pl.concat(frames, how="diagonal_relaxed")
+        df = df.with_columns(
+            pl.lit(None, v).alias(k) for k, v in SCHEMA.items() if k not in df.columns
+        )
+        inputs = [c for c in df.columns if c not in SCHEMA]
+        return df.select(
+            "run_id", "index", *inputs, *[k for k in SCHEMA if k not in ("run_id", "index")]
+        )
 
     def write(self) -> None:
         """The whole table to `runs.parquet.part`, then renamed over `runs.parquet`."""

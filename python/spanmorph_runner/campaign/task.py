@@ -126,7 +126,7 @@ def _flight(ssp_bytes, ssp_sha256, run_id, scenario, stop_s, step_s, timeout_s) 
     if s["status"] == "failed":
         f = s["failure"]
         row["status"] = "departed" if f["cause"] == "departure" else "failed"
-        row["reason"] = f"{f['reason']} (t = {f['time_s']:.2f} s)"
+        row["reason"] = f["reason"]
     for column, path in METRICS.items():
         value = s
         for k in path:

@@ -1,0 +1,379 @@
+"""`python -m spanmorph_runner campaign`: a 6-flight campaign on a LocalCluster of two worker
+processes, one of its flights untrimmable (a row with the FMU's reason); a scheduler and two
+`dask worker` processes over loopback through `--scheduler`; a resumed campaign flies only the
+new flights; a worker killed mid-flight is a row and the campaign finishes; a flight past its time
+limit is a row; bad campaign files are refused before any flight, one line per problem.
+
+Flights are 6 s (the morph from 1 s to 5 s) so that each costs about a second; the campaign's own
+start (the cluster, the workers' imports) is most of each test's time."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import polars as pl
+import psutil
+import pytest
+
+from spanmorph_runner import cli, scenario_file
+from spanmorph_runner.campaign import definition, task
+
+PYTHON_DIR = Path(__file__).resolve().parents[1]
+ROOT = PYTHON_DIR.parent
+SSP = ROOT / "dist" / "SpanMorphClosedLoop.ssp"
+ENV = dict(os.environ, PYTHONPATH=str(PYTHON_DIR), MPLBACKEND="Agg")
+TIMEOUT_S = 300
+
+BASE = """\
+duration_s = 6.0
+[flight]
+altitude_ft = 200.0
+[morph]
+from_ft = 31.5
+to_ft = 30.5
+start_s = 1.0
+duration_s = 4.0
+"""
+# 140 kt at 22,000 lb with the rotor at 31.5 ft: full throttle cannot supply the power (the
+# vehicle refuses its trim, test_runner_failures); the other five trim and fly.
+SIX = """\
+[campaign]
+name = "six"
+base = "base.toml"
+[sweep]
+"flight.airspeed_kt" = [60, 140]
+"flight.gross_weight_lb" = [16000, 18300, 22000]
+"""
+FOUR = """\
+[campaign]
+name = "four"
+base = "base.toml"
+[sweep]
+"flight.airspeed_kt" = [30, 50]
+[random]
+n = 2
+seed = 3
+"flight.gross_weight_lb" = { uniform = [16000, 19000] }
+"""
+
+
+def require_ssp() -> None:
+    if not SSP.is_file():
+        pytest.fail(f"{SSP} missing: run `cargo run --release --bin pack`", pytrace=False)
+
+
+def write_campaign(folder: Path, text: str, name: str = "campaign.toml") -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "base.toml").write_text(BASE)
+    path = folder / name
+    path.write_text(text)
+    return path
+
+
+def campaign(*args: str, wait: bool = True):
+    require_ssp()
+    cmd = [sys.executable, "-m", "spanmorph_runner", "--ssp", str(SSP), "campaign", *args]
+    if not wait:
+        return subprocess.Popen(
+            cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV, cwd=ROOT
+        )
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT_S, env=ENV, cwd=ROOT)
+
+
+def rows(out: Path) -> pl.DataFrame:
+    return pl.read_parquet(out / "runs.parquet").sort("index")
+
+
+# --- a LocalCluster of two workers --------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def six(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("six")
+    path = write_campaign(folder, SIX)
+    proc = campaign(str(path), "--workers", "2", "--out", str(folder / "out"), "--dashboard", ":0")
+    return path, folder / "out", proc
+
+
+def test_six_flights_on_two_local_workers_are_six_rows(six) -> None:
+    path, out, proc = six
+    assert proc.returncode == 0, proc.stderr
+    assert "Traceback" not in proc.stderr
+    assert "dashboard: http://" in proc.stderr
+    assert "six: 6 flights, 0 already in" in proc.stderr
+    df = rows(out)
+    # The Cartesian product, in the file's order, each once.
+    got = list(zip(df["flight.airspeed_kt"], df["flight.gross_weight_lb"], strict=True))
+    assert got == [(v, w) for v in (60.0, 140.0) for w in (16000.0, 18300.0, 22000.0)]
+    assert df["run_id"].n_unique() == 6 and df["index"].to_list() == list(range(6))
+    assert df["worker"].n_unique() == 2, df["worker"]  # both workers flew
+    ok = df.filter(pl.col("status") == "ok")
+    assert ok.height == 5, df.select("status", "reason")
+    for column in task.METRICS:
+        assert all(math.isfinite(x) for x in ok[column]), column
+    # The whole flight was flown (6 s at 0.01 s: the last communication point is 6.0 s).
+    assert ok["flown_s"].to_list() == pytest.approx([6.0] * 5, abs=1e-9)
+    assert (out / "altitude_loss_carpet.png").stat().st_size > 10_000
+
+
+def test_an_untrimmable_flight_is_a_failed_row_with_the_fmus_reason(six) -> None:
+    _, out, proc = six
+    bad = rows(out).filter(pl.col("status") != "ok")
+    assert bad.height == 1
+    r = bad.row(0, named=True)
+    assert (r["flight.airspeed_kt"], r["flight.gross_weight_lb"]) == (140.0, 22000.0)
+    assert r["status"] == "failed"
+    assert "fmi2ExitInitializationMode" in r["reason"] and "power" in r["reason"], r["reason"]
+    assert r["max_altitude_loss_ft"] is None
+    assert "5 ok, 0 departed, 1 failed" in proc.stdout
+
+
+def test_a_row_holds_the_numbers_of_a_direct_run_of_the_same_flight(six, tmp_path) -> None:
+    # The campaign flies the base file with the swept keys set as `run --set` does: the same
+    # flight, so the same numbers, exactly (the FMUs are deterministic).
+    path, out, _ = six
+    r = rows(out).row(1, named=True)
+    s = cli.run_one(
+        SSP,
+        str(path.parent / "base.toml"),
+        tmp_path,
+        make_figures=False,
+        overrides={"flight.airspeed_kt": 60.0, "flight.gross_weight_lb": 18300.0},
+    )
+    assert (r["flight.airspeed_kt"], r["flight.gross_weight_lb"]) == (60.0, 18300.0)
+    assert r["max_altitude_loss_ft"] == s["max_altitude_loss_ft"]
+    assert r["final_altitude_error_ft"] == s["final_altitude_error_ft"]
+    assert r["worst_heading_error_deg"] == s["worst_heading_error_deg"]
+    assert r["worst_rotor_speed_pct"] == s["rpm_excursion"]["max_abs_percent"]
+
+
+# --- a scheduler and two workers over loopback --------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def loopback(tmp_path_factory):
+    """`dask scheduler` and two `dask worker` processes (one thread each) on 127.0.0.1, with the
+    scheduler settings a campaign needs (docs/campaigns.md)."""
+    folder = tmp_path_factory.mktemp("cluster")
+    info = folder / "scheduler.json"
+    env = dict(
+        ENV,
+        DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES="0",
+        DASK_DISTRIBUTED__SCHEDULER__WORKER_SATURATION="1.0",
+    )
+    dask = [sys.executable, "-m", "distributed.cli.dask_scheduler"]
+    logs = [open(folder / f"{n}.log", "w") for n in ("scheduler", "worker0", "worker1")]  # noqa: SIM115
+    procs = [
+        subprocess.Popen(
+            [*dask, "--host", "127.0.0.1", "--port", "0", "--dashboard-address", ":0"]
+            + ["--scheduler-file", str(info)],
+            env=env,
+            stdout=logs[0],
+            stderr=subprocess.STDOUT,
+        )
+    ]
+    try:
+        deadline = time.monotonic() + 120
+        while not info.is_file() and time.monotonic() < deadline:
+            time.sleep(0.2)
+        address = json.loads(info.read_text())["address"]
+        for log in logs[1:]:
+            worker = [sys.executable, "-m", "distributed.cli.dask_worker", address]
+            procs.append(
+                subprocess.Popen(
+                    [
+                        *worker,
+                        "--nthreads",
+                        "1",
+                        "--host",
+                        "127.0.0.1",
+                        "--dashboard-address",
+                        ":0",
+                    ],
+                    env=env,
+                    stdout=log,
+                    stderr=subprocess.STDOUT,
+                )
+            )
+        yield address, procs[1:]
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+        for p in reversed(procs):
+            try:
+                p.wait(30)
+            except subprocess.TimeoutExpired:
+                p.kill()
+        for log in logs:
+            log.close()
+
+
+def test_a_campaign_through_a_scheduler_on_loopback(loopback, tmp_path) -> None:
+    address, _ = loopback
+    path = write_campaign(tmp_path, FOUR)
+    proc = campaign(str(path), "--scheduler", address, "--out", str(tmp_path / "out"))
+    assert proc.returncode == 0, proc.stderr
+    df = rows(tmp_path / "out")
+    assert df.height == 4 and (df["status"] == "ok").all(), df.select("status", "reason")
+    assert df["worker"].n_unique() == 2  # both `dask worker` processes flew
+    assert df["flight.airspeed_kt"].to_list() == [30.0, 30.0, 50.0, 50.0]
+    w = df["flight.gross_weight_lb"]
+    assert w.n_unique() == 4 and w.min() >= 16000.0 and w.max() <= 19000.0
+    assert (tmp_path / "out" / "monte_carlo.png").is_file()
+    assert (tmp_path / "out" / "altitude_loss.png").is_file()
+
+
+def test_a_resumed_campaign_flies_only_the_flights_not_yet_in_runs_parquet(
+    loopback, tmp_path
+) -> None:
+    address, _ = loopback
+    out = tmp_path / "out"
+    path = write_campaign(tmp_path, FOUR)
+    assert campaign(str(path), "--scheduler", address, "--out", str(out)).returncode == 0
+    before = rows(out)
+    # The same campaign with a third airspeed: its four flights are the same run ids; two new.
+    path.write_text(FOUR.replace("[30, 50]", "[30, 50, 40]"))
+    proc = campaign(str(path), "--scheduler", address, "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    assert "four: 6 flights, 4 already in" in proc.stderr and "2 to fly" in proc.stderr
+    after = rows(out)
+    assert after.height == 6 and after["run_id"].n_unique() == 6
+    kept = after.filter(pl.col("run_id").is_in(before["run_id"].to_list())).sort("index")
+    assert kept["wall_s"].to_list() == before["wall_s"].to_list()  # not flown again
+    assert sorted(
+        after.filter(~pl.col("run_id").is_in(before["run_id"].to_list()))[
+            "flight.airspeed_kt"
+        ].to_list()
+    ) == [40.0, 40.0]
+    # Run again unchanged: nothing to fly.
+    proc = campaign(str(path), "--scheduler", address, "--out", str(out))
+    assert proc.returncode == 0 and "6 already in" in proc.stderr and "0 to fly" in proc.stderr
+
+
+def _worker_processes(nanny_pid: int) -> list[psutil.Process]:
+    """The worker process a `dask worker` nanny runs (multiprocessing's spawned child)."""
+    kids = psutil.Process(nanny_pid).children(recursive=True)
+    return [k for k in kids if "spawn_main" in " ".join(k.cmdline())]
+
+
+def test_a_worker_killed_mid_flight_is_a_row_and_the_campaign_finishes(loopback, tmp_path) -> None:
+    address, nannies = loopback
+    path = write_campaign(tmp_path, FOUR)
+    # 120 s flights (seconds each): the kill lands in a flight, not between two.
+    (tmp_path / "base.toml").write_text(BASE.replace("duration_s = 6.0", "duration_s = 120.0"))
+    (victim,) = _worker_processes(nannies[0].pid)
+    cpu0 = sum(victim.cpu_times()[:2])
+    proc = campaign(str(path), "--scheduler", address, "--out", str(tmp_path / "out"), wait=False)
+    try:
+        # Killed once it is flying: a second of CPU since the campaign started.
+        deadline = time.monotonic() + 120
+        while sum(victim.cpu_times()[:2]) - cpu0 < 1.0 and time.monotonic() < deadline:
+            time.sleep(0.1)
+        os.kill(victim.pid, signal.SIGKILL)
+        stdout, stderr = proc.communicate(timeout=TIMEOUT_S)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 0, stderr
+    df = rows(tmp_path / "out")
+    assert df.height == 4
+    died = df.filter(pl.col("reason").str.contains("worker flying it died"))
+    assert died.height == 1 and died["status"].to_list() == ["failed"], df.select("reason")
+    assert (df["status"] == "ok").sum() == 3
+
+
+# --- in this process ----------------------------------------------------------------------------
+
+
+def test_a_flight_past_its_time_limit_is_a_failed_row(tmp_path) -> None:
+    require_ssp()
+    (tmp_path / "base.toml").write_text(BASE)
+    sc = scenario_file.load(tmp_path / "base.toml")
+    data = SSP.read_bytes()
+    row = task.fly(data, hashlib.sha256(data).hexdigest(), "limit", sc, 6.0, 0.01, 1e-3)
+    assert row["status"] == "failed" and row["reason"].startswith("timed out: 0.001 s"), row
+    assert row["max_altitude_loss_ft"] is None
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        (
+            SIX.replace('"flight.airspeed_kt"', '"flight.airspeed_kts"'),
+            "[sweep] flight.airspeed_kts: unknown key (did you mean flight.airspeed_kt?)",
+        ),
+        (SIX.replace("[60, 140]", "[60, 300]"), "300 is out of range 0 to 140"),
+        (SIX.replace("[60, 140]", "[]"), "[sweep] flight.airspeed_kt: [] is not a non-empty list"),
+        (
+            '[campaign]\nbase = "base.toml"\n[sweep]\n',
+            "[sweep]: empty sweep: give each key to sweep a list of values",
+        ),
+        (
+            FOUR.replace("{ uniform = [16000, 19000] }", "{ normal = [17000, 500] }"),
+            "[random] flight.gross_weight_lb: {'normal': [17000, 500]}: a distribution is",
+        ),
+        (
+            FOUR.replace("[16000, 19000]", "[16000, 25000]"),
+            "[random] flight.gross_weight_lb = 25000.0: 25000 is out of range 14,000 to 22,000",
+        ),
+        (FOUR.replace("[16000, 19000]", "[19000, 16000]"), "must be [a, b], two finite numbers"),
+        (
+            FOUR.replace('"flight.gross', '"flight.airspeed_kt" = "integer"\n"flight.gross'),
+            "also in [sweep]",
+        ),
+        (FOUR.replace("n = 2", "n = 0"), "[random] n: 0 is not a whole number >= 1"),
+        (SIX.replace('base = "base.toml"', 'base = "nowhere"'), "[campaign] base: 'nowhere'"),
+        (SIX.replace('name = "six"', 'nme = "six"'), "[campaign] nme: unknown key (did you mean"),
+        (SIX + "[swep]\n", "[swep]: unknown table (did you mean [sweep]?)"),
+        (
+            SIX.replace(
+                '"flight.gross_weight_lb" = [16000, 18300, 22000]', '"morph.duration_s" = [4, 9]'
+            ),
+            "[sweep] morph.duration_s = 9: the morph ends at t = 10 s, past the end of the flight",
+        ),
+        (
+            FOUR.replace("{ uniform = [16000, 19000] }", '"integer"'),
+            '"integer" draws a whole-number key',
+        ),
+    ],
+)
+def test_a_bad_campaign_file_is_refused_before_any_flight(tmp_path, text, expected) -> None:
+    require_ssp()
+    path = write_campaign(tmp_path, text)
+    out = tmp_path / "out"
+    proc = campaign_in_process(path, out)
+    assert proc[0] == 1, proc
+    lines = proc[2].strip().splitlines()
+    assert all(line.startswith(f"error: {path}: ") for line in lines), proc[2]
+    assert any(expected in line for line in lines), proc[2]
+    assert not out.exists()  # nothing written
+
+
+def campaign_in_process(path: Path, out: Path) -> tuple[int, str, str]:
+    import contextlib
+    import io
+
+    o, e = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(o), contextlib.redirect_stderr(e):
+        code = cli.main(["--ssp", str(SSP), "campaign", str(path), "--out", str(out)])
+    return code, o.getvalue(), e.getvalue()
+
+
+def test_the_run_id_is_the_resolved_scenario_not_how_it_was_written(tmp_path) -> None:
+    # 40 written as an integer in a sweep and 40.0 in the base file are one flight; a flight that
+    # differs in one key, or in its stop time, is another.
+    (tmp_path / "base.toml").write_text(BASE.replace("altitude_ft = 200.0", "airspeed_kt = 40.0"))
+    sc = scenario_file.load(tmp_path / "base.toml")
+    swept = scenario_file.load(tmp_path / "base.toml", {"flight.airspeed_kt": 40})
+    other = scenario_file.load(tmp_path / "base.toml", {"flight.airspeed_kt": 41})
+    assert definition.run_id(sc, 6.0, 0.01) == definition.run_id(swept, 6.0, 0.01)
+    assert definition.run_id(sc, 6.0, 0.01) != definition.run_id(other, 6.0, 0.01)
+    assert definition.run_id(sc, 6.0, 0.01) != definition.run_id(sc, 5.0, 0.01)
