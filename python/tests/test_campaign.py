@@ -82,8 +82,16 @@ def campaign(*args: str, wait: bool = True):
     require_ssp()
     cmd = [sys.executable, "-m", "spanmorph_runner", "--ssp", str(SSP), "campaign", *args]
     if not wait:
+        # SIGINT as a terminal's Ctrl-C delivers it, even under a shell that started this
+        # suite in the background (which ignores it).
         return subprocess.Popen(
-            cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV, cwd=ROOT
+            cmd,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+            env=ENV,
+            cwd=ROOT,
+            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
         )
     return subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT_S, env=ENV, cwd=ROOT)
 
@@ -258,6 +266,38 @@ def test_a_resumed_campaign_flies_only_the_flights_not_yet_in_runs_parquet(
     assert proc.returncode == 0 and "6 already in" in proc.stderr and "0 to fly" in proc.stderr
 
 
+def test_ctrl_c_leaves_a_complete_runs_parquet_and_the_next_run_flies_the_rest(
+    loopback, tmp_path
+) -> None:
+    address, _ = loopback
+    out = tmp_path / "out"
+    path = write_campaign(tmp_path, FOUR)
+    (tmp_path / "base.toml").write_text(BASE.replace("duration_s = 6.0", "duration_s = 60.0"))
+    proc = campaign(str(path), "--scheduler", address, "--out", str(out), wait=False)
+    try:
+        deadline = time.monotonic() + 120
+        while not (out / "runs.parquet").is_file() and time.monotonic() < deadline:
+            time.sleep(0.1)
+        proc.send_signal(signal.SIGINT)
+        _, stderr = proc.communicate(timeout=TIMEOUT_S)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 130, stderr
+    assert "interrupted: " in stderr and "Traceback" not in stderr
+    first = rows(out)
+    assert 1 <= first.height < 4 and (first["status"] == "ok").all()
+    proc = campaign(str(path), "--scheduler", address, "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    assert f"{first.height} already in" in proc.stderr
+    done = rows(out)
+    assert done.height == 4 and done["run_id"].n_unique() == 4
+    assert (
+        done.filter(pl.col("run_id").is_in(first["run_id"].to_list()))["wall_s"].sort().to_list()
+        == first["wall_s"].sort().to_list()
+    )
+
+
 def _worker_processes(nanny_pid: int) -> list[psutil.Process]:
     """The worker process a `dask worker` nanny runs (multiprocessing's spawned child)."""
     kids = psutil.Process(nanny_pid).children(recursive=True)
@@ -267,8 +307,8 @@ def _worker_processes(nanny_pid: int) -> list[psutil.Process]:
 def test_a_worker_killed_mid_flight_is_a_row_and_the_campaign_finishes(loopback, tmp_path) -> None:
     address, nannies = loopback
     path = write_campaign(tmp_path, FOUR)
-    # 120 s flights (seconds each): the kill lands in a flight, not between two.
-    (tmp_path / "base.toml").write_text(BASE.replace("duration_s = 6.0", "duration_s = 120.0"))
+    # 60 s flights (seconds each): the kill lands in a flight, not between two.
+    (tmp_path / "base.toml").write_text(BASE.replace("duration_s = 6.0", "duration_s = 60.0"))
     (victim,) = _worker_processes(nannies[0].pid)
     cpu0 = sum(victim.cpu_times()[:2])
     proc = campaign(str(path), "--scheduler", address, "--out", str(tmp_path / "out"), wait=False)
