@@ -139,37 +139,61 @@ def _start(a: argparse.Namespace):
 
 
 def _fly(a: argparse.Namespace, camp: definition.Campaign, todo, table: store.RunsTable) -> None:
-    from distributed import as_completed
-
+    """The flights on the cluster, each row into `table` as it arrives; the times on stderr."""
+    t0 = time.perf_counter()
     client, cluster = _start(a)
-    bar = Bar(len(todo), sys.stderr.isatty() or a.progress)
     try:
         workers = len(client.scheduler_info()["workers"])
+        started = time.perf_counter() - t0
         print(
-            f"dashboard: {client.dashboard_link} ({workers} workers at {client.scheduler.address})",
+            f"dashboard: {client.dashboard_link} ({workers} workers at "
+            f"{client.scheduler.address}, started in {started:.1f} s)",
             file=sys.stderr,
         )
-        ssp_bytes = a.ssp.read_bytes()
-        sha = hashlib.sha256(ssp_bytes).hexdigest()
-        blob = client.scatter(ssp_bytes, broadcast=True)
-        tag = uuid.uuid4().hex[:6]
-        futures = {
-            client.submit(
-                task.fly,
-                blob,
-                sha,
-                f.run_id,
-                f.scenario,
-                f.stop_s,
-                camp.step_s,
-                camp.timeout_s,
-                key=f"flight-{f.run_id}-{tag}",
-                pure=False,
-            ): f
-            for f in todo
-        }
-        watch = Watchdog(client, camp.timeout_s + HUNG_GRACE_S)
-        pending = as_completed(futures)
+        t1 = time.perf_counter()
+        futures = _submit(client, a.ssp, camp, todo)
+        _collect(client, futures, camp, table, Bar(len(todo), sys.stderr.isatty() or a.progress))
+        flying = time.perf_counter() - t1
+        print(
+            f"{len(todo)} flights in {flying:.1f} s on {workers} workers: "
+            f"{60.0 * len(todo) / flying:.1f} flights per minute",
+            file=sys.stderr,
+        )
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def _submit(client, ssp: Path, camp: definition.Campaign, todo) -> dict:
+    """One task per flight (future -> flight); the SSP scattered once to every worker."""
+    ssp_bytes = ssp.read_bytes()
+    sha = hashlib.sha256(ssp_bytes).hexdigest()
+    blob = client.scatter(ssp_bytes, broadcast=True)
+    tag = uuid.uuid4().hex[:6]
+    return {
+        client.submit(
+            task.fly,
+            blob,
+            sha,
+            f.run_id,
+            f.scenario,
+            f.stop_s,
+            camp.step_s,
+            camp.timeout_s,
+            key=f"flight-{f.run_id}-{tag}",
+            pure=False,
+        ): f
+        for f in todo
+    }
+
+
+def _collect(client, futures: dict, camp: definition.Campaign, table: store.RunsTable, bar) -> None:
+    from distributed import as_completed
+
+    watch = Watchdog(client, camp.timeout_s + HUNG_GRACE_S)
+    pending = as_completed(futures)
+    try:
         while not pending.is_empty():
             batch = pending.next_batch(block=False)
             if not batch:
@@ -183,9 +207,6 @@ def _fly(a: argparse.Namespace, camp: definition.Campaign, todo, table: store.Ru
                 bar.update(row["status"])
     finally:
         bar.close()
-        client.close()
-        if cluster is not None:
-            cluster.close()
 
 
 def _row(fut, f: definition.Flight, hung: str | None) -> dict:

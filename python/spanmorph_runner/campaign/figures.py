@@ -33,6 +33,13 @@ def write(frame: pl.DataFrame, camp, out: Path) -> list[Path]:
     return written
 
 
+def _save(fig, path: Path) -> Path:
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def _label(key: str) -> str:
     return key.replace("_", " ")
 
@@ -59,7 +66,8 @@ def carpet(rows: pl.DataFrame, camp, path: Path) -> Path:
         else:
             bad[i, j] += 1
     fig, ax = plt.subplots(figsize=(1.1 * len(xs) + 3.2, 0.7 * len(ys) + 2.2))
-    im = ax.imshow(np.ma.masked_invalid(worst), cmap="viridis", origin="lower", aspect="auto")
+    cmap = plt.get_cmap("viridis").with_extremes(bad="lightgrey")  # no flight ok in the cell
+    im = ax.imshow(np.ma.masked_invalid(worst), cmap=cmap, origin="lower", aspect="auto")
     fig.colorbar(im, ax=ax, label="maximum altitude loss, ft (worst of the cell)")
     for i in range(len(ys)):
         for j in range(len(xs)):
@@ -78,10 +86,7 @@ def carpet(rows: pl.DataFrame, camp, path: Path) -> Path:
     ax.set_title(
         f"{_title(camp, rows)}\n{per_cell} flights per cell; 'out': departed or failed", fontsize=9
     )
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def _value(rows: pl.DataFrame, key: str, x):
@@ -111,10 +116,7 @@ def line(rows: pl.DataFrame, camp, path: Path) -> Path:
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     ax.set_title(_title(camp, rows), fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def monte_carlo(rows: pl.DataFrame, camp, path: Path) -> Path:
@@ -139,7 +141,4 @@ def monte_carlo(rows: pl.DataFrame, camp, path: Path) -> Path:
     fig.suptitle(
         f"{_title(camp, rows)} ({camp.n} draws per sweep point, seed {camp.seed})", fontsize=9
     )
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path)

@@ -35,24 +35,22 @@ class RunsTable:
     def __init__(self, folder: Path, every_s: float = 1.0):
         self.path = Path(folder) / FILE
         self.every_s = every_s
-        self.old = pl.read_parquet(self.path) if self.path.is_file() else None
+        self.table = pl.read_parquet(self.path) if self.path.is_file() else None
         self.new: list[dict] = []
         self.written_at = 0.0
-        self.dirty = False
 
     def done_ids(self) -> set[str]:
-        return set(self.old["run_id"]) if self.old is not None else set()
+        return set(self.table["run_id"]) if self.table is not None else set()
 
     def add(self, row: dict) -> None:
         self.new.append(row)
-        self.dirty = True
         if time.monotonic() - self.written_at >= self.every_s:
             self.write()
 
     def frame(self) -> pl.DataFrame:
         """Every row, old and new: run id and index first, then the varied inputs, then the
-        outcome (SCHEMA's columns)."""
-        frames = [] if self.old is None else [self.old]
+        outcome (SCHEMA's columns, typed even where every row so far is null)."""
+        frames = [] if self.table is None else [self.table]
         if self.new:
             new = pl.DataFrame(self.new, infer_schema_length=None)
             frames.append(
@@ -70,10 +68,11 @@ class RunsTable:
         )
 
     def write(self) -> None:
-        """The whole table to `runs.parquet.part`, then renamed over `runs.parquet`."""
-        if not self.dirty:
+        """The whole table to `runs.parquet.<pid>.part`, then renamed over `runs.parquet`."""
+        if not self.new:
             return
+        self.table, self.new = self.frame(), []
         part = self.path.with_name(f"{FILE}.{os.getpid()}.part")
-        self.frame().write_parquet(part)
+        self.table.write_parquet(part)
         part.replace(self.path)
-        self.written_at, self.dirty = time.monotonic(), False
+        self.written_at = time.monotonic()
