@@ -20,7 +20,6 @@ import time
 from pathlib import Path
 
 import polars as pl
-import psutil
 import pytest
 
 from spanmorph_runner import cli, scenario_file
@@ -42,15 +41,16 @@ to_ft = 30.5
 start_s = 1.0
 duration_s = 4.0
 """
-# 140 kt at 22,000 lb with the rotor at 31.5 ft: full throttle cannot supply the power (the
-# vehicle refuses its trim, test_runner_failures); the other five trim and fly.
+# 140 kt with the rotor at 31.5 ft: full throttle cannot supply the power at either weight (the
+# vehicle refuses its trim; the acceptance grid of docs/results.md finds no trim at 31.5 ft and
+# 140 kt at 16,000 to 20,000 lb); the other four trim and fly.
 SIX = """\
 [campaign]
 name = "six"
 base = "base.toml"
 [sweep]
-"flight.airspeed_kt" = [60, 140]
-"flight.gross_weight_lb" = [16000, 18300, 22000]
+"flight.airspeed_kt" = [60, 100, 140]
+"flight.gross_weight_lb" = [16000, 18300]
 """
 FOUR = """\
 [campaign]
@@ -120,28 +120,28 @@ def test_six_flights_on_two_local_workers_are_six_rows(six) -> None:
     df = rows(out)
     # The Cartesian product, in the file's order, each once.
     got = list(zip(df["flight.airspeed_kt"], df["flight.gross_weight_lb"], strict=True))
-    assert got == [(v, w) for v in (60.0, 140.0) for w in (16000.0, 18300.0, 22000.0)]
+    assert got == [(v, w) for v in (60.0, 100.0, 140.0) for w in (16000.0, 18300.0)]
     assert df["run_id"].n_unique() == 6 and df["index"].to_list() == list(range(6))
     assert df["worker"].n_unique() == 2, df["worker"]  # both workers flew
     ok = df.filter(pl.col("status") == "ok")
-    assert ok.height == 5, df.select("status", "reason")
+    assert ok.height == 4, df.select("status", "reason")
     for column in task.METRICS:
         assert all(math.isfinite(x) for x in ok[column]), column
     # The whole flight was flown (6 s at 0.01 s: the last communication point is 6.0 s).
-    assert ok["flown_s"].to_list() == pytest.approx([6.0] * 5, abs=1e-9)
+    assert ok["flown_s"].to_list() == pytest.approx([6.0] * 4, abs=1e-9)
     assert (out / "altitude_loss_carpet.png").stat().st_size > 10_000
 
 
 def test_an_untrimmable_flight_is_a_failed_row_with_the_fmus_reason(six) -> None:
     _, out, proc = six
     bad = rows(out).filter(pl.col("status") != "ok")
-    assert bad.height == 1
-    r = bad.row(0, named=True)
-    assert (r["flight.airspeed_kt"], r["flight.gross_weight_lb"]) == (140.0, 22000.0)
-    assert r["status"] == "failed"
-    assert "fmi2ExitInitializationMode" in r["reason"] and "power" in r["reason"], r["reason"]
-    assert r["max_altitude_loss_ft"] is None
-    assert "5 ok, 0 departed, 1 failed" in proc.stdout
+    assert bad["flight.airspeed_kt"].to_list() == [140.0, 140.0]
+    for r in bad.iter_rows(named=True):
+        assert r["status"] == "failed"
+        assert "fmi2ExitInitializationMode: no trim at 140.0 kt" in r["reason"], r["reason"]
+        assert "the engines at full throttle give" in r["reason"], r["reason"]
+        assert r["max_altitude_loss_ft"] is None
+    assert "4 ok, 0 departed, 2 failed" in proc.stdout
 
 
 def test_a_row_holds_the_numbers_of_a_direct_run_of_the_same_flight(six, tmp_path) -> None:
@@ -169,13 +169,12 @@ def test_a_row_holds_the_numbers_of_a_direct_run_of_the_same_flight(six, tmp_pat
 @pytest.fixture(scope="module")
 def loopback(tmp_path_factory):
     """`dask scheduler` and two `dask worker` processes (one thread each) on 127.0.0.1, with the
-    scheduler settings a campaign needs (docs/campaigns.md)."""
+    scheduler setting a campaign needs (docs/campaigns.md)."""
     folder = tmp_path_factory.mktemp("cluster")
     info = folder / "scheduler.json"
     env = dict(
         ENV,
         DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES="0",
-        DASK_DISTRIBUTED__SCHEDULER__WORKER_SATURATION="1.0",
     )
     dask = [sys.executable, "-m", "distributed.cli.dask_scheduler"]
     logs = [open(folder / f"{n}.log", "w") for n in ("scheduler", "worker0", "worker1")]  # noqa: SIM115
@@ -239,46 +238,20 @@ def test_a_campaign_through_a_scheduler_on_loopback(loopback, tmp_path) -> None:
     assert (tmp_path / "out" / "altitude_loss.png").is_file()
 
 
-def test_a_resumed_campaign_flies_only_the_flights_not_yet_in_runs_parquet(
+def test_ctrl_c_leaves_a_complete_runs_parquet_and_a_resumed_run_flies_only_the_rest(
     loopback, tmp_path
 ) -> None:
     address, _ = loopback
     out = tmp_path / "out"
     path = write_campaign(tmp_path, FOUR)
-    assert campaign(str(path), "--scheduler", address, "--out", str(out)).returncode == 0
-    before = rows(out)
-    # The same campaign with a third airspeed: its four flights are the same run ids; two new.
-    path.write_text(FOUR.replace("[30, 50]", "[30, 50, 40]"))
-    proc = campaign(str(path), "--scheduler", address, "--out", str(out))
-    assert proc.returncode == 0, proc.stderr
-    assert "four: 6 flights, 4 already in" in proc.stderr and "2 to fly" in proc.stderr
-    after = rows(out)
-    assert after.height == 6 and after["run_id"].n_unique() == 6
-    kept = after.filter(pl.col("run_id").is_in(before["run_id"].to_list())).sort("index")
-    assert kept["wall_s"].to_list() == before["wall_s"].to_list()  # not flown again
-    assert sorted(
-        after.filter(~pl.col("run_id").is_in(before["run_id"].to_list()))[
-            "flight.airspeed_kt"
-        ].to_list()
-    ) == [40.0, 40.0]
-    # Run again unchanged: nothing to fly.
-    proc = campaign(str(path), "--scheduler", address, "--out", str(out))
-    assert proc.returncode == 0 and "6 already in" in proc.stderr and "0 to fly" in proc.stderr
-
-
-def test_ctrl_c_leaves_a_complete_runs_parquet_and_the_next_run_flies_the_rest(
-    loopback, tmp_path
-) -> None:
-    address, _ = loopback
-    out = tmp_path / "out"
-    path = write_campaign(tmp_path, FOUR)
-    (tmp_path / "base.toml").write_text(BASE.replace("duration_s = 6.0", "duration_s = 60.0"))
-    proc = campaign(str(path), "--scheduler", address, "--out", str(out), wait=False)
+    (tmp_path / "base.toml").write_text(BASE.replace("duration_s = 6.0", "duration_s = 20.0"))
+    args = (str(path), "--scheduler", address, "--out", str(out), "--no-figures")
+    proc = campaign(*args, wait=False)
     try:
         deadline = time.monotonic() + 120
         while not (out / "runs.parquet").is_file() and time.monotonic() < deadline:
             time.sleep(0.1)
-        proc.send_signal(signal.SIGINT)
+        proc.send_signal(signal.SIGINT)  # at the first row written
         _, stderr = proc.communicate(timeout=TIMEOUT_S)
     finally:
         if proc.poll() is None:
@@ -287,46 +260,53 @@ def test_ctrl_c_leaves_a_complete_runs_parquet_and_the_next_run_flies_the_rest(
     assert "interrupted: " in stderr and "Traceback" not in stderr
     first = rows(out)
     assert 1 <= first.height < 4 and (first["status"] == "ok").all()
-    proc = campaign(str(path), "--scheduler", address, "--out", str(out))
+    # Resumed with a third airspeed: the flights already flown are skipped by run id; the rest
+    # of the four and the two new ones are flown.
+    path.write_text(FOUR.replace("[30, 50]", "[30, 50, 40]"))
+    proc = campaign(*args)
     assert proc.returncode == 0, proc.stderr
-    assert f"{first.height} already in" in proc.stderr
+    assert f"four: 6 flights, {first.height} already in" in proc.stderr
+    assert f"{6 - first.height} to fly" in proc.stderr
     done = rows(out)
-    assert done.height == 4 and done["run_id"].n_unique() == 4
-    assert (
-        done.filter(pl.col("run_id").is_in(first["run_id"].to_list()))["wall_s"].sort().to_list()
-        == first["wall_s"].sort().to_list()
-    )
-
-
-def _worker_processes(nanny_pid: int) -> list[psutil.Process]:
-    """The worker process a `dask worker` nanny runs (multiprocessing's spawned child)."""
-    kids = psutil.Process(nanny_pid).children(recursive=True)
-    return [k for k in kids if "spawn_main" in " ".join(k.cmdline())]
+    assert done.height == 6 and done["run_id"].n_unique() == 6
+    kept = done.filter(pl.col("run_id").is_in(first["run_id"].to_list()))
+    assert kept.sort("run_id")["wall_s"].to_list() == first.sort("run_id")["wall_s"].to_list()
+    assert sorted(done["flight.airspeed_kt"].to_list()) == [30.0] * 2 + [40.0] * 2 + [50.0] * 2
+    # Run again unchanged: nothing to fly, no cluster needed.
+    proc = campaign(*args)
+    assert proc.returncode == 0 and "6 already in" in proc.stderr and "0 to fly" in proc.stderr
 
 
 def test_a_worker_killed_mid_flight_is_a_row_and_the_campaign_finishes(loopback, tmp_path) -> None:
-    address, nannies = loopback
+    from distributed import Client
+
+    address, _ = loopback
     path = write_campaign(tmp_path, FOUR)
-    # 60 s flights (seconds each): the kill lands in a flight, not between two.
-    (tmp_path / "base.toml").write_text(BASE.replace("duration_s = 6.0", "duration_s = 60.0"))
-    (victim,) = _worker_processes(nannies[0].pid)
-    cpu0 = sum(victim.cpu_times()[:2])
-    proc = campaign(str(path), "--scheduler", address, "--out", str(tmp_path / "out"), wait=False)
-    try:
-        # Killed once it is flying: a second of CPU since the campaign started.
-        deadline = time.monotonic() + 120
-        while sum(victim.cpu_times()[:2]) - cpu0 < 1.0 and time.monotonic() < deadline:
-            time.sleep(0.1)
-        os.kill(victim.pid, signal.SIGKILL)
-        stdout, stderr = proc.communicate(timeout=TIMEOUT_S)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
+    # 20 s flights (seconds each): the kill lands in a flight, not between two.
+    (tmp_path / "base.toml").write_text(BASE.replace("duration_s = 6.0", "duration_s = 20.0"))
+    args = (str(path), "--scheduler", address, "--out", str(tmp_path / "out"), "--no-figures")
+    with Client(address, timeout="30s") as watcher:
+        proc = campaign(*args, wait=False)
+        try:
+            # The first worker the scheduler says is flying a flight of this campaign is killed
+            # (its process, as an out-of-memory kill or a crash would end it).
+            deadline = time.monotonic() + 120
+            flying = []
+            while not flying and time.monotonic() < deadline:
+                flying = [w for w, keys in watcher.processing().items() if keys]
+                time.sleep(0.05)
+            pid = watcher.run(os.getpid, workers=flying[:1])[flying[0]]
+            os.kill(pid, signal.SIGKILL)
+            _, stderr = proc.communicate(timeout=TIMEOUT_S)
+        finally:
+            if proc.poll() is None:
+                proc.kill()
     assert proc.returncode == 0, stderr
     df = rows(tmp_path / "out")
     assert df.height == 4
     died = df.filter(pl.col("reason").str.contains("worker flying it died"))
     assert died.height == 1 and died["status"].to_list() == ["failed"], df.select("reason")
+    assert flying[0] in died["reason"][0]  # the reason names the worker that died
     assert (df["status"] == "ok").sum() == 3
 
 
@@ -338,7 +318,9 @@ def test_a_flight_past_its_time_limit_is_a_failed_row(tmp_path) -> None:
     (tmp_path / "base.toml").write_text(BASE)
     sc = scenario_file.load(tmp_path / "base.toml")
     data = SSP.read_bytes()
-    row = task.fly(data, hashlib.sha256(data).hexdigest(), "limit", sc, 6.0, 0.01, 1e-3)
+    sha = hashlib.sha256(data).hexdigest()
+    task.SspOnWorkers(data, sha).setup()  # what the campaign's worker plugin does
+    row = task.fly(sha, "limit", sc, 6.0, 0.01, 1e-3)
     assert row["status"] == "failed" and row["reason"].startswith("timed out: 0.001 s"), row
     assert row["max_altitude_loss_ft"] is None
 
@@ -350,8 +332,11 @@ def test_a_flight_past_its_time_limit_is_a_failed_row(tmp_path) -> None:
             SIX.replace('"flight.airspeed_kt"', '"flight.airspeed_kts"'),
             "[sweep] flight.airspeed_kts: unknown key (did you mean flight.airspeed_kt?)",
         ),
-        (SIX.replace("[60, 140]", "[60, 300]"), "300 is out of range 0 to 140"),
-        (SIX.replace("[60, 140]", "[]"), "[sweep] flight.airspeed_kt: [] is not a non-empty list"),
+        (SIX.replace("[60, 100, 140]", "[60, 300]"), "300 is out of range 0 to 140"),
+        (
+            SIX.replace("[60, 100, 140]", "[]"),
+            "[sweep] flight.airspeed_kt: [] is not a non-empty list",
+        ),
         (
             '[campaign]\nbase = "base.toml"\n[sweep]\n',
             "[sweep]: empty sweep: give each key to sweep a list of values",
@@ -374,9 +359,7 @@ def test_a_flight_past_its_time_limit_is_a_failed_row(tmp_path) -> None:
         (SIX.replace('name = "six"', 'nme = "six"'), "[campaign] nme: unknown key (did you mean"),
         (SIX + "[swep]\n", "[swep]: unknown table (did you mean [sweep]?)"),
         (
-            SIX.replace(
-                '"flight.gross_weight_lb" = [16000, 18300, 22000]', '"morph.duration_s" = [4, 9]'
-            ),
+            SIX.replace('"flight.gross_weight_lb" = [16000, 18300]', '"morph.duration_s" = [4, 9]'),
             "[sweep] morph.duration_s = 9: the morph ends at t = 10 s, past the end of the flight",
         ),
         (

@@ -11,10 +11,12 @@ from __future__ import annotations
 
 import argparse
 import hashlib
+import itertools
 import logging
 import os
 import sys
 import tempfile
+import threading
 import time
 import uuid
 from pathlib import Path
@@ -23,14 +25,10 @@ from spanmorph_runner.campaign import definition, figures, store, task
 from spanmorph_runner.ssp import read_ssp
 
 EXIT_USAGE, EXIT_INTERRUPTED = 2, 130
-# The scheduler's settings a campaign relies on (a LocalCluster gets them; a scheduler started by
-# hand needs them in its environment, docs/campaigns.md): a task whose worker dies is not given
-# to another worker (a flight that kills its worker would kill them all in turn) but becomes a
-# row, and a worker holds only the flight it is flying (a queued one would die with it).
-SCHEDULER_CONFIG = {
-    "distributed.scheduler.allowed-failures": 0,
-    "distributed.scheduler.worker-saturation": 1.0,
-}
+# The scheduler's setting a campaign relies on (a LocalCluster gets it; a scheduler started by
+# hand needs it in its environment, docs/campaigns.md): a task whose worker dies is not given to
+# another worker (a flight that kills its worker would kill them all in turn) but becomes a row.
+SCHEDULER_CONFIG = {"distributed.scheduler.allowed-failures": 0}
 # A flight stopped by no progress callback (a call into an FMU that never returns): its worker
 # is restarted this long after the flight's own limit.
 HUNG_GRACE_S = 60.0
@@ -151,8 +149,9 @@ def _fly(a: argparse.Namespace, camp: definition.Campaign, todo, table: store.Ru
             file=sys.stderr,
         )
         t1 = time.perf_counter()
-        futures = _submit(client, a.ssp, camp, todo)
-        _collect(client, futures, camp, table, Bar(len(todo), sys.stderr.isatty() or a.progress))
+        _collect(
+            client, a.ssp, camp, todo, table, Bar(len(todo), sys.stderr.isatty() or a.progress)
+        )
         flying = time.perf_counter() - t1
         print(
             f"{len(todo)} flights in {flying:.1f} s on {workers} workers: "
@@ -165,47 +164,53 @@ def _fly(a: argparse.Namespace, camp: definition.Campaign, todo, table: store.Ru
             cluster.close()
 
 
-def _submit(client, ssp: Path, camp: definition.Campaign, todo) -> dict:
-    """One task per flight (future -> flight); the SSP scattered once to every worker."""
-    ssp_bytes = ssp.read_bytes()
-    sha = hashlib.sha256(ssp_bytes).hexdigest()
-    blob = client.scatter(ssp_bytes, broadcast=True)
-    tag = uuid.uuid4().hex[:6]
-    return {
-        client.submit(
-            task.fly,
-            blob,
-            sha,
-            f.run_id,
-            f.scenario,
-            f.stop_s,
-            camp.step_s,
-            camp.timeout_s,
-            key=f"flight-{f.run_id}-{tag}",
-            pure=False,
-        ): f
-        for f in todo
-    }
+def _submit(client, camp: definition.Campaign, sha: str, f: definition.Flight, tag: str):
+    return client.submit(
+        task.fly,
+        sha,
+        f.run_id,
+        f.scenario,
+        f.stop_s,
+        camp.step_s,
+        camp.timeout_s,
+        key=f"flight-{f.run_id}-{tag}",
+        pure=False,
+    )
 
 
-def _collect(client, futures: dict, camp: definition.Campaign, table: store.RunsTable, bar) -> None:
+def _collect(client, ssp: Path, camp, todo, table: store.RunsTable, bar) -> None:
+    """The flights submitted as workers free up, never more than the cluster's threads at once
+    (a worker holds only the flight it flies: one queued behind it would die with it, and 10^5
+    futures are not held at once), each row into `table` as it arrives."""
     from distributed import as_completed
 
+    ssp_bytes = ssp.read_bytes()
+    sha = hashlib.sha256(ssp_bytes).hexdigest()
+    client.register_plugin(task.SspOnWorkers(ssp_bytes, sha))
+    tag = uuid.uuid4().hex[:6]
+    queue = iter(todo)
+    futures: dict = {}
+    pending = as_completed()
+
+    def top_up() -> None:
+        free = max(1, sum(client.nthreads().values())) - len(futures)
+        for f in itertools.islice(queue, max(0, free)):
+            fut = _submit(client, camp, sha, f, tag)
+            futures[fut] = f
+            pending.add(fut)
+
     watch = Watchdog(client, camp.timeout_s + HUNG_GRACE_S)
-    pending = as_completed(futures)
     try:
-        while not pending.is_empty():
-            batch = pending.next_batch(block=False)
-            if not batch:
-                watch.check()
-                time.sleep(0.2)
-                continue
-            for fut in batch:
+        top_up()
+        while futures:
+            for fut in pending.next_batch(block=True):
                 f = futures.pop(fut)
                 row = _row(fut, f, watch.hung.get(fut.key))
                 table.add(row | {"index": f.index} | f.inputs)
                 bar.update(row["status"])
+            top_up()
     finally:
+        watch.stop()
         bar.close()
 
 
@@ -227,19 +232,26 @@ def _row(fut, f: definition.Flight, hung: str | None) -> dict:
 
 class Watchdog:
     """Restarts the worker of a flight that has been running `limit_s` (one its own time limit
-    could not stop: a call into an FMU that never returns); its row then says so."""
+    could not stop: a call into an FMU that never returns); its row then says so. Looks every
+    WATCH_EVERY_S from a thread of its own."""
 
     def __init__(self, client, limit_s: float):
         self.client, self.limit_s = client, limit_s
         self.seen: dict[str, float] = {}
         self.hung: dict[str, str] = {}
-        self.checked = time.monotonic()
+        self.stopped = threading.Event()
+        self.thread = threading.Thread(target=self._run, name="campaign-watchdog", daemon=True)
+        self.thread.start()
+
+    def _run(self) -> None:
+        while not self.stopped.wait(WATCH_EVERY_S):
+            try:
+                self.check()
+            except Exception:  # noqa: BLE001 - the client closing under it ends the watch
+                return
 
     def check(self) -> None:
         now = time.monotonic()
-        if now - self.checked < WATCH_EVERY_S:
-            return
-        self.checked = now
         for worker, keys in self.client.processing().items():
             for key in keys:
                 t = self.seen.setdefault(key, now)
@@ -249,6 +261,9 @@ class Watchdog:
                         f"(worker {worker} restarted)"
                     )
                     self.client.restart_workers([worker], raise_for_error=False)
+
+    def stop(self) -> None:
+        self.stopped.set()
 
 
 class Bar:

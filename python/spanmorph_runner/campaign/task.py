@@ -1,9 +1,10 @@
 """One flight of a campaign, in a dask worker: the row of runs.parquet.
 
-The SSP reaches the worker as bytes scattered once to every worker (`Client.scatter(...,
-broadcast=True)`), and the checked scenario travels with the task; the worker keeps the SSP under
-its temporary folder by its hash and reuses its unpacked FMUs from flight to flight. So a worker
-needs this package and its dependencies, not the repository's files.
+The SSP reaches every worker, present or joining later, through a worker plugin (`SspOnWorkers`)
+that writes it under the worker's temporary folder by its hash; the checked scenario travels with
+the task. A task depends on no other (so the scheduler gives a flight to whichever worker is free)
+and the worker reuses its unpacked FMUs from flight to flight. So a worker needs this package and
+its dependencies, not the repository's files.
 
 A flight runs through the runner's own stages (`flight_plan.from_file`, `cli.fly_plan`,
 `summary.summarise`), so a campaign row holds the numbers `run` prints for the same flight. What
@@ -18,6 +19,8 @@ import tempfile
 import threading
 import time
 from pathlib import Path
+
+from distributed.diagnostics.plugin import WorkerPlugin
 
 from spanmorph_runner import cosim, flight_plan, summary
 from spanmorph_runner.scenario_file import ScenarioError
@@ -58,17 +61,34 @@ class _Deadline:
             raise FlightTimeout(self.limit_s, fraction * self.stop_s)
 
 
-def _system(ssp_bytes: bytes, ssp_sha256: str):
+def _ssp_path(ssp_sha256: str) -> Path:
+    return Path(tempfile.gettempdir()) / "spanmorph-campaign" / ssp_sha256 / "system.ssp"
+
+
+class SspOnWorkers(WorkerPlugin):
+    """The campaign's SSP on every worker, written once per machine (renamed into place, so two
+    workers of one machine never read half a file)."""
+
+    def __init__(self, ssp_bytes: bytes, ssp_sha256: str):
+        self.ssp_bytes, self.ssp_sha256 = ssp_bytes, ssp_sha256
+        self.name = f"spanmorph-ssp-{ssp_sha256[:16]}"
+
+    def setup(self, worker=None) -> None:
+        path = _ssp_path(self.ssp_sha256)
+        if not path.is_file():
+            path.parent.mkdir(parents=True, exist_ok=True)
+            part = path.with_name(f"system.ssp.{os.getpid()}.part")
+            part.write_bytes(self.ssp_bytes)
+            part.replace(path)
+
+
+def _system(ssp_sha256: str):
     """The SSP (read once per worker process), its FMUs' variables and the flights' work folder."""
     if ssp_sha256 not in _SYSTEMS:
-        folder = Path(tempfile.gettempdir()) / "spanmorph-campaign" / ssp_sha256
-        folder.mkdir(parents=True, exist_ok=True)
-        ssp = folder / "system.ssp"
+        ssp = _ssp_path(ssp_sha256)
         if not ssp.is_file():
-            part = folder / f"system.ssp.{os.getpid()}.part"
-            part.write_bytes(ssp_bytes)
-            part.replace(ssp)
-        work = folder / f"work-{os.getpid()}"
+            raise SspError(f"no SSP {ssp_sha256[:16]} on this worker (its plugin did not run)")
+        work = ssp.parent / f"work-{os.getpid()}"
         system = read_ssp(ssp)
         _SYSTEMS[ssp_sha256] = (system, cosim.model_variables(system, work), work)
     return _SYSTEMS[ssp_sha256]
@@ -87,7 +107,6 @@ def failed_row(run_id: str, reason: str, wall_s: float = 0.0, status: str = "fai
 
 
 def fly(
-    ssp_bytes: bytes,
     ssp_sha256: str,
     run_id: str,
     scenario,
@@ -98,7 +117,7 @@ def fly(
     """The row of one flight: run id, status, reason, the summary's metrics, wall time, and the
     worker that flew it."""
     with _ONE_AT_A_TIME:
-        row = _flight(ssp_bytes, ssp_sha256, run_id, scenario, stop_s, step_s, timeout_s)
+        row = _flight(ssp_sha256, run_id, scenario, stop_s, step_s, timeout_s)
     return row | {"worker": _worker_address()}
 
 
@@ -111,12 +130,12 @@ def _worker_address() -> str | None:
         return None
 
 
-def _flight(ssp_bytes, ssp_sha256, run_id, scenario, stop_s, step_s, timeout_s) -> dict:
+def _flight(ssp_sha256, run_id, scenario, stop_s, step_s, timeout_s) -> dict:
     from spanmorph_runner.cli import fly_plan
 
     t0 = time.perf_counter()
     try:
-        system, variables, work = _system(ssp_bytes, ssp_sha256)
+        system, variables, work = _system(ssp_sha256)
         plan = flight_plan.from_file(scenario, system, variables, run_id)
         run = fly_plan(plan, work, stop_s, step_s, _Deadline(timeout_s, stop_s, t0))
         s = summary.summarise(run, plan.scenario)
