@@ -223,58 +223,65 @@ def loopback(tmp_path_factory):
             log.close()
 
 
-def test_a_campaign_through_a_scheduler_on_loopback(loopback, tmp_path) -> None:
+@pytest.fixture(scope="module")
+def interrupted(loopback, tmp_path_factory):
+    """FOUR through the loopback scheduler, stopped by SIGINT (a terminal's Ctrl-C) at its first
+    row; then run again with a third airspeed (six flights) to its end, then once more."""
     address, _ = loopback
-    path = write_campaign(tmp_path, FOUR)
-    proc = campaign(str(path), "--scheduler", address, "--out", str(tmp_path / "out"))
-    assert proc.returncode == 0, proc.stderr
-    df = rows(tmp_path / "out")
-    assert df.height == 4 and (df["status"] == "ok").all(), df.select("status", "reason")
-    assert df["worker"].n_unique() == 2  # both `dask worker` processes flew
-    assert df["flight.airspeed_kt"].to_list() == [30.0, 30.0, 50.0, 50.0]
-    w = df["flight.gross_weight_lb"]
-    assert w.n_unique() == 4 and w.min() >= 16000.0 and w.max() <= 19000.0
-    assert (tmp_path / "out" / "monte_carlo.png").is_file()
-    assert (tmp_path / "out" / "altitude_loss.png").is_file()
-
-
-def test_ctrl_c_leaves_a_complete_runs_parquet_and_a_resumed_run_flies_only_the_rest(
-    loopback, tmp_path
-) -> None:
-    address, _ = loopback
-    out = tmp_path / "out"
-    path = write_campaign(tmp_path, FOUR)
-    (tmp_path / "base.toml").write_text(BASE.replace("duration_s = 6.0", "duration_s = 20.0"))
-    args = (str(path), "--scheduler", address, "--out", str(out), "--no-figures")
-    proc = campaign(*args, wait=False)
+    folder = tmp_path_factory.mktemp("interrupted")
+    out = folder / "out"
+    path = write_campaign(folder, FOUR)
+    args = (str(path), "--scheduler", address, "--out", str(out))
+    proc = campaign(*args, "--no-figures", wait=False)
     try:
         deadline = time.monotonic() + 120
         while not (out / "runs.parquet").is_file() and time.monotonic() < deadline:
-            time.sleep(0.1)
-        proc.send_signal(signal.SIGINT)  # at the first row written
+            time.sleep(0.05)
+        proc.send_signal(signal.SIGINT)
         _, stderr = proc.communicate(timeout=TIMEOUT_S)
     finally:
         if proc.poll() is None:
             proc.kill()
-    assert proc.returncode == 130, stderr
-    assert "interrupted: " in stderr and "Traceback" not in stderr
-    first = rows(out)
-    assert 1 <= first.height < 4 and (first["status"] == "ok").all()
-    # Resumed with a third airspeed: the flights already flown are skipped by run id; the rest
-    # of the four and the two new ones are flown.
+    first = (proc.returncode, stderr, rows(out))
     path.write_text(FOUR.replace("[30, 50]", "[30, 50, 40]"))
-    proc = campaign(*args)
+    resumed = campaign(*args)
+    again = campaign(*args, "--no-figures")
+    return out, first, resumed, again
+
+
+def test_ctrl_c_leaves_a_complete_runs_parquet(interrupted) -> None:
+    _, (code, stderr, first), _, _ = interrupted
+    assert code == 130, stderr
+    assert "interrupted: " in stderr and "Traceback" not in stderr
+    assert 1 <= first.height < 4 and (first["status"] == "ok").all()
+
+
+def test_a_campaign_through_a_scheduler_on_loopback(interrupted) -> None:
+    out, _, proc, _ = interrupted
     assert proc.returncode == 0, proc.stderr
-    assert f"four: 6 flights, {first.height} already in" in proc.stderr
-    assert f"{6 - first.height} to fly" in proc.stderr
+    df = rows(out)
+    assert df.height == 6 and (df["status"] == "ok").all(), df.select("status", "reason")
+    assert df["worker"].n_unique() == 2  # both `dask worker` processes flew
+    assert df["flight.airspeed_kt"].to_list() == [30.0] * 2 + [50.0] * 2 + [40.0] * 2
+    w = df["flight.gross_weight_lb"]
+    assert w.n_unique() == 6 and w.min() >= 16000.0 and w.max() <= 19000.0
+    assert (out / "monte_carlo.png").is_file()
+    assert (out / "altitude_loss.png").is_file()
+
+
+def test_a_resumed_campaign_flies_only_the_flights_not_yet_in_runs_parquet(interrupted) -> None:
+    out, (_, _, first), resumed, again = interrupted
+    # The flights flown before the interruption are skipped by run id; the rest of the four and
+    # the two of the new airspeed are flown.
+    assert f"four: 6 flights, {first.height} already in" in resumed.stderr
+    assert f"{6 - first.height} to fly" in resumed.stderr
     done = rows(out)
-    assert done.height == 6 and done["run_id"].n_unique() == 6
+    assert done["run_id"].n_unique() == 6
     kept = done.filter(pl.col("run_id").is_in(first["run_id"].to_list()))
     assert kept.sort("run_id")["wall_s"].to_list() == first.sort("run_id")["wall_s"].to_list()
-    assert sorted(done["flight.airspeed_kt"].to_list()) == [30.0] * 2 + [40.0] * 2 + [50.0] * 2
-    # Run again unchanged: nothing to fly, no cluster needed.
-    proc = campaign(*args)
-    assert proc.returncode == 0 and "6 already in" in proc.stderr and "0 to fly" in proc.stderr
+    # Run again unchanged: nothing to fly (no cluster needed).
+    assert again.returncode == 0, again.stderr
+    assert "6 already in" in again.stderr and "0 to fly" in again.stderr
 
 
 def test_a_worker_killed_mid_flight_is_a_row_and_the_campaign_finishes(loopback, tmp_path) -> None:
@@ -282,7 +289,7 @@ def test_a_worker_killed_mid_flight_is_a_row_and_the_campaign_finishes(loopback,
 
     address, _ = loopback
     path = write_campaign(tmp_path, FOUR)
-    # 20 s flights (seconds each): the kill lands in a flight, not between two.
+    # 20 s flights (seconds each): the kill lands well inside a flight.
     (tmp_path / "base.toml").write_text(BASE.replace("duration_s = 6.0", "duration_s = 20.0"))
     args = (str(path), "--scheduler", address, "--out", str(tmp_path / "out"), "--no-figures")
     with Client(address, timeout="30s") as watcher:
