@@ -40,10 +40,6 @@ def _save(fig, path: Path) -> Path:
     return path
 
 
-def _label(key: str) -> str:
-    return key.replace("_", " ")
-
-
 def _title(camp, rows: pl.DataFrame) -> str:
     n = rows.height
     ok = int((rows["status"] == "ok").sum())
@@ -80,8 +76,8 @@ def carpet(rows: pl.DataFrame, camp, path: Path) -> Path:
             ax.text(j, i, text, ha="center", va="center", fontsize=8, color="w" if light else "k")
     ax.set_xticks(range(len(xs)), [f"{x:g}" if isinstance(x, float) else str(x) for x in xs])
     ax.set_yticks(range(len(ys)), [f"{y:g}" if isinstance(y, float) else str(y) for y in ys])
-    ax.set_xlabel(_label(kx))
-    ax.set_ylabel(_label(ky))
+    ax.set_xlabel(kx)
+    ax.set_ylabel(ky)
     per_cell = rows.height // max(1, len(xs) * len(ys))
     ax.set_title(
         f"{_title(camp, rows)}\n{per_cell} flights per cell; 'out': departed or failed", fontsize=9
@@ -111,7 +107,7 @@ def line(rows: pl.DataFrame, camp, path: Path) -> Path:
     if out.height:
         top = float(ok[LOSS].max()) if ok.height else 1.0
         ax.plot(out[k], np.full(out.height, top), "rx", label="departed or failed")
-    ax.set_xlabel(_label(k))
+    ax.set_xlabel(k)
     ax.set_ylabel("maximum altitude loss, ft")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
@@ -135,7 +131,7 @@ def monte_carlo(rows: pl.DataFrame, camp, path: Path) -> Path:
         if out.height:
             ax.plot(out[d.key], np.full(out.height, top), "rx", label="departed or failed")
             ax.legend(fontsize=7)
-        ax.set_xlabel(f"{_label(d.key)} ({d.kind} {d.lo:g} to {d.hi:g})")
+        ax.set_xlabel(f"{(d.key)} ({d.kind} {d.lo:g} to {d.hi:g})")
         ax.set_ylabel("maximum altitude loss, ft")
         ax.grid(True, alpha=0.3)
     fig.suptitle(
