@@ -190,37 +190,39 @@ def _collect(client, ssp: Path, camp, todo, table: store.RunsTable, bar) -> None
     tag = uuid.uuid4().hex[:6]
     queue = iter(todo)
     futures: dict = {}
-    pending = as_completed()
+    # Results fetched as tasks finish (no round trip per row); errors as values, not raised.
+    pending = as_completed(with_results=True, raise_errors=False)
+    watch = Watchdog(client, camp.timeout_s + HUNG_GRACE_S)
 
     def top_up() -> None:
-        free = max(1, sum(client.nthreads().values())) - len(futures)
-        for f in itertools.islice(queue, max(0, free)):
+        for f in itertools.islice(queue, max(0, watch.threads - len(futures))):
             fut = _submit(client, camp, sha, f, tag)
             futures[fut] = f
             pending.add(fut)
 
-    watch = Watchdog(client, camp.timeout_s + HUNG_GRACE_S)
     try:
         top_up()
         while futures:
-            for fut in pending.next_batch(block=True):
-                f = futures.pop(fut)
-                row = _row(fut, f, watch.hung.get(fut.key))
+            batch = pending.next_batch(block=True)
+            done = [(fut, result, futures.pop(fut)) for fut, result in batch]
+            top_up()  # the next flights start while these rows are written
+            for fut, result, f in done:
+                row = _row(fut, result, f, watch.hung.get(fut.key))
                 table.add(row | {"index": f.index} | f.inputs)
                 bar.update(row["status"])
-            top_up()
     finally:
         watch.stop()
         bar.close()
 
 
-def _row(fut, f: definition.Flight, hung: str | None) -> dict:
-    """The row a finished task gives: its own, or the reason it gave none."""
+def _row(fut, result, f: definition.Flight, hung: str | None) -> dict:
+    """The row a finished task gives: its own, or the reason it gave none (`result`: the row, or
+    for an erred task its (type, exception, traceback))."""
     from distributed.scheduler import KilledWorker
 
     if fut.status == "finished":
-        return fut.result()
-    exc = fut.exception() if fut.status == "error" else None
+        return result
+    exc = result[1] if fut.status == "error" and isinstance(result, tuple) else None
     if isinstance(exc, KilledWorker):
         reason = hung or f"the worker flying it died: {task.one_line(exc)}"
     elif exc is not None:
@@ -232,13 +234,14 @@ def _row(fut, f: definition.Flight, hung: str | None) -> dict:
 
 class Watchdog:
     """Restarts the worker of a flight that has been running `limit_s` (one its own time limit
-    could not stop: a call into an FMU that never returns); its row then says so. Looks every
-    WATCH_EVERY_S from a thread of its own."""
+    could not stop: a call into an FMU that never returns); its row then says so. Counts the
+    cluster's threads too. Looks every WATCH_EVERY_S from a thread of its own."""
 
     def __init__(self, client, limit_s: float):
         self.client, self.limit_s = client, limit_s
         self.seen: dict[str, float] = {}
         self.hung: dict[str, str] = {}
+        self.threads = max(1, sum(client.nthreads().values()))  # flights at once
         self.stopped = threading.Event()
         self.thread = threading.Thread(target=self._run, name="campaign-watchdog", daemon=True)
         self.thread.start()
@@ -251,6 +254,7 @@ class Watchdog:
                 return
 
     def check(self) -> None:
+        self.threads = max(1, sum(self.client.nthreads().values()))  # workers come and go
         now = time.monotonic()
         for worker, keys in self.client.processing().items():
             for key in keys:
