@@ -1,9 +1,13 @@
-"""Campaign throughput: the same 8 flights of 30 s (40 kt, 16,000 to 19,500 lb, the rotor
-retracting 26.8 -> 25.8 ft from 1 s to 5 s) as a campaign on a LocalCluster of 1 and of 2 workers,
-and each flown by a direct `run` (one interpreter per flight, no figures), one after the other.
+"""Campaign throughput: the same 8 flights of 30 s (40 kt, 16,000 lb and up in steps of 250 lb,
+the rotor retracting 26.8 -> 25.8 ft from 1 s to 5 s) as a campaign on a LocalCluster of 1 and of
+2 workers, and each flown by a direct `run` (one interpreter per flight, no figures), one after
+the other.
 
 Prints, per case: the command's wall time, the flying time (first task submitted to last row, as
-the campaign reports it), flights per minute over that time, and the mean per-flight task wall in
+the campaign reports it), flights per minute over that time, the worker time beyond the tasks'
+own wall per flight (flying time x workers - the tasks' walls: the cluster's messages, the gaps
+between flights, the first task's imports; with several workers also their idle end), the mean
+task wall in
 the worker against the mean `run` flight wall (`wall_s.run` of its summary: plan, initialisation,
 steps), with the load average beside. Not a test: the machine is shared, so run it when it is
 quiet, and read the load beside the numbers.
@@ -55,8 +59,10 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--flights", type=int, default=8)
     ap.add_argument("--stop", type=float, default=30.0)
+    ap.add_argument("--workers", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--no-direct", action="store_true", help="the campaigns only")
     a = ap.parse_args()
-    weights = [16000.0 + 500.0 * i for i in range(a.flights)]
+    weights = [16000.0 + 250.0 * i for i in range(a.flights)]
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
         (work / "base.toml").write_text(BASE.format(stop=a.stop))
@@ -64,7 +70,7 @@ def main() -> None:
             f'[campaign]\nname = "scaling"\nbase = "base.toml"\n[sweep]\n'
             f'"flight.gross_weight_lb" = {json.dumps(weights)}\n'
         )
-        for workers in (1, 2):
+        for workers in a.workers:
             before = load()
             out = work / f"out{workers}"
             wall, p = runner(
@@ -76,11 +82,16 @@ def main() -> None:
             assert (rows["status"] == "ok").all(), rows.select("status", "reason")
             print(
                 f"campaign, {workers} worker(s): {wall:.1f} s command, {flying:.1f} s flying, "
-                f"{60.0 * a.flights / flying:.2f} flights/min; task wall in the worker "
+                f"{60.0 * a.flights / flying:.2f} flights/min; "
+                f"{(flying * workers - rows['wall_s'].sum()) / a.flights:.3f} s per flight "
+                "beyond the tasks; "
+                f"task wall in the worker "
                 f"{rows['wall_s'].mean():.2f} s per flight (init {rows['init_wall_s'].mean():.2f}"
                 f" s, steps {rows['stepping_wall_s'].mean():.2f} s); load {before} -> {load()}",
                 flush=True,
             )
+        if a.no_direct:
+            return
         before = load()
         t0 = time.perf_counter()
         flights = []
