@@ -407,3 +407,16 @@ def test_the_run_id_is_the_resolved_scenario_not_how_it_was_written(tmp_path) ->
     assert definition.run_id(sc, 6.0, 0.01) == definition.run_id(swept, 6.0, 0.01)
     assert definition.run_id(sc, 6.0, 0.01) != definition.run_id(other, 6.0, 0.01)
     assert definition.run_id(sc, 6.0, 0.01) != definition.run_id(sc, 5.0, 0.01)
+
+
+def test_the_example_campaign_reads_into_its_sixteen_flights(tmp_path) -> None:
+    require_ssp()
+    from spanmorph_runner.ssp import read_ssp
+
+    camp = definition.load(ROOT / "campaigns" / "rate-by-speed.toml", read_ssp(SSP), tmp_path)
+    assert len(camp.flights) == 16 and camp.duplicates == 0
+    assert camp.varied == ("flight.airspeed_kt", "morph.duration_s", "flight.gross_weight_lb")
+    first = camp.flights[0]
+    assert first.stop_s == 180.0 and first.scenario.morph.to_ft == 22.8  # cruise40-retract's
+    weights = [f.inputs["flight.gross_weight_lb"] for f in camp.flights]
+    assert all(16000.0 <= w <= 20000.0 for w in weights) and len(set(weights)) == 16
