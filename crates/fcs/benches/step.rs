@@ -1,5 +1,8 @@
 //! One discrete controller step (outer loop on, PII): the FMU's per-step cost.
 
+// `criterion_group!` defines `pub fn benches` without a doc comment.
+#![allow(missing_docs)]
+
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use fcs::{Controller, Gains, Inputs, InversionModel, Options};
 use lti::{DMatrix, InputGroup, LinearModel, OperatingPoint, Signal};
@@ -64,8 +67,8 @@ fn bench(c: &mut Criterion) {
     m.ground_speed_longitudinal_m_per_s = 20.6;
     m.omega_rad_per_s = 26.9;
     m.radius_m = 8.0;
-    inputs.trim.collective_pct = 55.0;
-    inputs.trim.throttle_pct = 60.0;
+    inputs.trim.collective = 55.0;
+    inputs.trim.throttle = 60.0;
     inputs.commands.ground_speed_longitudinal_m_per_s = 1.0;
     c.bench_function("controller step (outer loop, PII)", |b| {
         b.iter(|| ctl.step(black_box(&inputs), black_box(0.01)).unwrap())

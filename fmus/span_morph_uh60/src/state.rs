@@ -10,6 +10,7 @@ use crate::settings::{InputValues, Parameters, WindInput, N_REAL_PARAMETERS};
 use crate::stepping::Running;
 use fmi2::payload::{PayloadError, PayloadReader, PayloadWriter};
 use uh60::vehicle::{AccelEstimate, VehicleState};
+use uh60::Sticks;
 use uh60::Vec3;
 
 /// 2: the wind inputs added after the pilot inputs; 3: the trim's body velocities, rates and
@@ -68,7 +69,7 @@ pub fn encode(image: &Image) -> Vec<u8> {
     w.f64s(r.acc.specific_force_body_m_per_s2.as_slice());
     w.f64(r.acc.rotor_omega_dot_rad_per_s2);
     w.f64(r.radius_m);
-    w.f64s(&t.sticks_pct);
+    w.f64s(&t.sticks_pct.into_array());
     w.f64s(&[t.phi_rad, t.theta_rad, t.residual]);
     w.f64s(&t.body);
     w.f64(t.radius_m);
@@ -133,7 +134,9 @@ pub fn decode(bytes: &[u8]) -> Result<Image, StateError> {
     };
     let radius_m = r.f64()?;
     let mut trim = TrimInfo::default();
-    r.fill(&mut trim.sticks_pct)?;
+    let mut sticks_pct = [0.0; 5];
+    r.fill(&mut sticks_pct)?;
+    trim.sticks_pct = Sticks::from_array(sticks_pct);
     trim.phi_rad = r.f64()?;
     trim.theta_rad = r.f64()?;
     trim.residual = r.f64()?;

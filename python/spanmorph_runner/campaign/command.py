@@ -21,10 +21,11 @@ import time
 import uuid
 from pathlib import Path
 
+from spanmorph_runner.arguments import positive_float, positive_int
 from spanmorph_runner.campaign import definition, figures, store, task
 from spanmorph_runner.ssp import read_ssp
 
-EXIT_USAGE, EXIT_INTERRUPTED = 2, 130
+EXIT_INTERRUPTED = 130
 # The scheduler's setting a campaign relies on (a LocalCluster gets it; a scheduler started by
 # hand needs it in its environment, docs/campaigns.md): a task whose worker dies is not given to
 # another worker (a flight that kills its worker would kill them all in turn) but becomes a row.
@@ -45,19 +46,16 @@ def add_parser(sub) -> None:
     c.add_argument("file", type=Path, help="the campaign file (docs/campaigns.md)")
     where = c.add_mutually_exclusive_group()
     where.add_argument(
-        "--workers", type=int, help="worker processes of the local cluster (default: the cores)"
+        "--workers",
+        type=positive_int,
+        help="worker processes of the local cluster (default: the cores)",
     )
     where.add_argument(
         "--scheduler", metavar="ADDRESS", help="a running dask scheduler (tcp://host:8786)"
     )
     c.add_argument(
-        "--out",
-        dest="campaign_out",
-        type=Path,
-        metavar="DIR",
-        help="results folder (default: <results>/<campaign name>)",
+        "--stop", type=positive_float, help="stop time of every flight, s (over the file's)"
     )
-    c.add_argument("--stop", type=float, help="stop time of every flight, s (over the file's)")
     c.add_argument(
         "--dashboard",
         default=":8787",
@@ -70,15 +68,15 @@ def add_parser(sub) -> None:
 
 
 def _cmd_campaign(a: argparse.Namespace) -> int:
-    if a.workers is not None and a.workers < 1:
-        print("error: --workers: >= 1", file=sys.stderr)
-        return EXIT_USAGE
+    from spanmorph_runner.cli import ROOT
+
     if not a.ssp.is_file():
         print(f"error: {a.ssp} missing: run `cargo run --release --bin pack`", file=sys.stderr)
         return 1
     with tempfile.TemporaryDirectory() as tmp:
         camp = definition.load(a.file, read_ssp(a.ssp), Path(tmp), a.stop)
-    out = (a.campaign_out or a.out / camp.name).resolve()
+    # --out DIR is the campaign's folder; without it, results/<campaign name>.
+    out = a.out / camp.name if a.out == (ROOT / "results").resolve() else a.out
     out.mkdir(parents=True, exist_ok=True)
     table = store.RunsTable(out)
     done = table.done_ids()
