@@ -26,10 +26,16 @@ from spanmorph_runner.campaign import definition, figures, store, task
 from spanmorph_runner.ssp import read_ssp
 
 EXIT_INTERRUPTED = 130
-# The scheduler's setting a campaign relies on (a LocalCluster gets it; a scheduler started by
-# hand needs it in its environment, docs/campaigns.md): a task whose worker dies is not given to
-# another worker (a flight that kills its worker would kill them all in turn) but becomes a row.
-SCHEDULER_CONFIG = {"distributed.scheduler.allowed-failures": 0}
+# The cluster's settings a campaign relies on (a LocalCluster gets them; a scheduler and workers
+# started by hand need them in their environment, docs/campaigns.md): a task whose worker dies is
+# not given to another worker (a flight that kills its worker would kill them all in turn) but
+# becomes a row; the workers' statistical profiler is off (it samples every thread's stack every
+# 10 ms, holding the interpreter lock the flight's stepping loop needs: on a quiet machine the
+# steps of a 30 s flight took 1.05 s with it, 0.65-0.75 s without, 0.68-0.71 s in a direct run).
+CLUSTER_CONFIG = {
+    "distributed.scheduler.allowed-failures": 0,
+    "distributed.worker.profile.enabled": False,
+}
 # A flight stopped by no progress callback (a call into an FMU that never returns): its worker
 # is restarted this long after the flight's own limit.
 HUNG_GRACE_S = 60.0
@@ -122,7 +128,7 @@ def _start(a: argparse.Namespace):
         except (OSError, TimeoutError) as e:
             raise RuntimeError(f"--scheduler {a.scheduler}: {e}") from e
         return client, None
-    dask.config.set(SCHEDULER_CONFIG)
+    dask.config.set(CLUSTER_CONFIG)
     cluster = LocalCluster(
         n_workers=a.workers or os.cpu_count() or 1,
         threads_per_worker=1,
