@@ -2,9 +2,13 @@
 the scenario's bounds (`limits.*`) stops the flight, with the cause and the time.
 
 Each error is measured from what was commanded, so that a pilot's manoeuvre is not a departure:
-the commanded altitude is the trim altitude plus the integral of the controller's vertical-speed
-reference (its filtered pilot command), the commanded heading the trim heading plus the integral of
-its yaw-rate reference, the commanded ground speeds the trim ones plus its ground-speed references.
+the commanded altitude is the trim altitude, climbing at the trim's rate, plus the integral of the
+controller's vertical-speed reference (its filtered pilot command), the commanded heading the trim
+heading plus the integral of its yaw-rate reference, the commanded ground speeds the trim ones plus
+its ground-speed references. The trim's ground speeds are those of the vehicle's trim outputs (what
+the controller holds), not the first row's: a wind at t = 0 carries the aircraft with it from the
+start, and the first row's vertical speed taken as a commanded climb would read a level flight in an
+up-gust as a departure.
 Without the controller in the loop the altitude and heading references are the trim values, and
 the ground speeds, which nothing holds then (nor with the outer loop off), are not checked. Bank
 and pitch are absolute; the rotor speed is measured from its trim value. A non-finite output of the
@@ -32,12 +36,30 @@ VEHICLE = {
     "vy": "vehicle.groundSpeed.lateral",
     "vz": "vehicle.groundSpeed.vertical",
 }
+# The vehicle's trim outputs, which give the trim's ground speeds (absent: the first row's).
+TRIM = {
+    "u": "vehicle.trim.body.u",
+    "v": "vehicle.trim.body.v",
+    "w": "vehicle.trim.body.w",
+    "phi": "vehicle.trim.phi",
+    "theta": "vehicle.trim.theta",
+}
 REFERENCES = {
     "ref_vz": "controller.reference.verticalSpeed",
     "ref_r": "controller.reference.yawRate",
     "ref_vx": "controller.reference.groundSpeed.longitudinal",
     "ref_vy": "controller.reference.groundSpeed.lateral",
 }
+
+
+def heading_frame_velocity(u, v, w, phi, theta) -> tuple[float, float, float]:
+    """Ground speed along the heading, to its right and up, m/s, of the body-axis velocity
+    (u, v, w) at the attitude (phi, theta): as the controller's `heading_frame_velocity`."""
+    sp, cp, st, ct = math.sin(phi), math.cos(phi), math.sin(theta), math.cos(theta)
+    vx = ct * u + st * sp * v + st * cp * w
+    vy = cp * v - sp * w
+    vz_down = -st * u + ct * sp * v + ct * cp * w
+    return vx, vy, -vz_down
 
 
 @dataclass(frozen=True)
@@ -100,6 +122,9 @@ class DepartureMonitor:
         names = {c.name: i for i, c in enumerate(columns)}
         self.i = {k: names[v] for k, v in VEHICLE.items()}
         self.ref = {k: names[v] for k, v in REFERENCES.items() if v in names}
+        self.trim = (
+            {k: names[v] for k, v in TRIM.items()} if set(TRIM.values()) <= names.keys() else None
+        )
         self.vehicle_columns = [i for i, c in enumerate(columns) if c.component == "vehicle"]
         # Running integrals of the vertical-speed and yaw-rate references up to the last row.
         self.int_vz = self.int_r = 0.0
@@ -113,22 +138,31 @@ class DepartureMonitor:
         out = carry + np.cumsum(0.5 * (y[1:] + y[:-1]) * np.diff(time_s[i0 - 1 : i1]))
         return out, float(out[-1])
 
+    def _trim_ground_speeds(self, first: np.ndarray) -> dict[str, float]:
+        """The trim's ground speeds "vx", "vy", "vz" (m/s): of the trim outputs where recorded,
+        else the first row's."""
+        if self.trim is None:
+            return {k: float(first[self.i[k]]) for k in ("vx", "vy", "vz")}
+        vx, vy, vz = heading_frame_velocity(*(float(first[self.trim[k]]) for k in TRIM))
+        return {"vx": vx, "vy": vy, "vz": vz}
+
     def _errors(self, time_s, values, i0: int, i1: int) -> np.ndarray:
         """(len(CHECKS), rows): each measure of CHECKS at rows i0..i1-1, SI."""
         i, r = self.i, self.ref
         rows = values[i0:i1]
         first = values[0]
+        trim = self._trim_ground_speeds(first)
         int_vz, self.int_vz = self._integral(time_s, values, i0, i1, "ref_vz", self.int_vz)
         int_r, self.int_r = self._integral(time_s, values, i0, i1, "ref_r", self.int_r)
         e = np.empty((len(CHECKS), i1 - i0))
-        e[0] = first[i["h"]] + first[i["vz"]] * time_s[i0:i1] + int_vz - rows[:, i["h"]]
+        e[0] = first[i["h"]] + trim["vz"] * time_s[i0:i1] + int_vz - rows[:, i["h"]]
         e[1] = np.abs(rows[:, i["phi"]])
         e[2] = np.abs(rows[:, i["theta"]])
         e[3] = np.abs(rows[:, i["omega"]] / first[i["omega"]] - 1.0)
         dpsi = rows[:, i["psi"]] - (first[i["psi"]] + int_r)
         e[4] = np.abs(np.remainder(dpsi + math.pi, 2.0 * math.pi) - math.pi)
         for row, key in ((5, "vx"), (6, "vy")):
-            commanded = first[i[key]] + (rows[:, r[f"ref_{key}"]] if f"ref_{key}" in r else 0.0)
+            commanded = trim[key] + (rows[:, r[f"ref_{key}"]] if f"ref_{key}" in r else 0.0)
             e[row] = np.abs(rows[:, i[key]] - commanded)
         return e
 

@@ -11,7 +11,7 @@ import pytest
 
 from spanmorph_runner import summary
 from spanmorph_runner.cosim import Column, LogLine, RunResult
-from spanmorph_runner.departure import REFERENCES, VEHICLE, DepartureMonitor
+from spanmorph_runner.departure import REFERENCES, TRIM, VEHICLE, DepartureMonitor
 from spanmorph_runner.scenario_schema import Limits
 from spanmorph_runner.units import M_PER_FT as FT
 from spanmorph_runner.units import MPS_PER_KT as KT
@@ -112,6 +112,24 @@ def test_ground_speeds_not_held_are_not_checked_and_inf_switches_a_bound_off() -
     cols, values = history(phi=20.0 * DEG * T)
     assert first_stop(cols, values, Limits(bank_deg=math.inf)) is None
     assert first_stop(cols, values, Limits(bank_deg=100.0)).time_s == pytest.approx(5.0, abs=0.011)
+
+
+def test_a_wind_at_the_start_is_not_a_commanded_climb() -> None:
+    # An up-gust of 5 m/s and a tailwind of 3 m/s at t = 0 carry the aircraft with them at first
+    # (decaying over 2 s as the controller takes the trim's ground speeds back); the trim outputs
+    # are level flight at 40 kt (u = V cos theta, w = V sin theta: no climb).
+    decay = np.exp(-T / 2.0)
+    cols, values = history(vz=5.0 * decay, h=60.96 + 10.0 * (1.0 - decay), vx=40 * KT + 3.0 * decay)
+    trim = {"u": 40 * KT * math.cos(0.05), "v": 0.0, "w": 40 * KT * math.sin(0.05), "phi": 0.0}
+    trim["theta"] = 0.05
+    trim_cols = [Column(*TRIM[k].split(".", 1), "", None) for k in TRIM]
+    trim_values = np.column_stack([np.full(N, trim[k]) for k in TRIM])
+    assert first_stop(cols + trim_cols, np.column_stack([values, trim_values])) is None
+    # The first row's 5 m/s taken as the commanded climb: 40 m (131 ft) below it at 10 s; the
+    # loss passes its 100 ft bound at t = 8.1 s (5 t - 10 (1 - exp(-t / 2)) = 30.48 m).
+    stop = first_stop(cols, values)
+    assert stop is not None and stop.reason.startswith("altitude loss"), stop
+    assert stop.time_s == pytest.approx(8.1, abs=0.05)
 
 
 def test_non_finite_vehicle_output_is_a_departure() -> None:
