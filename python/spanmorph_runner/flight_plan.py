@@ -56,6 +56,7 @@ DIRECT = {
     "turbulence.length_u_ft": ("turbulence", "turbulence.length.u"),
     "turbulence.length_v_ft": ("turbulence", "turbulence.length.v"),
     "turbulence.length_w_ft": ("turbulence", "turbulence.length.w"),
+    "turbulence.ramp_s": ("turbulence", "turbulence.rampTime"),
     "gust.amplitude_ft_per_s": ("turbulence", "gust.amplitude"),
     "gust.length_ft": ("turbulence", "gust.length"),
     "gust.start_s": ("turbulence", "gust.startTime"),

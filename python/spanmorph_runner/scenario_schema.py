@@ -128,6 +128,12 @@ class Turbulence:
     length_u_ft: float | None = key(None, "custom scale length, longitudinal", 0.0, lo_open=True)
     length_v_ft: float | None = key(None, "custom scale length, lateral", 0.0, lo_open=True)
     length_w_ft: float | None = key(None, "custom scale length, vertical", 0.0, lo_open=True)
+    ramp_s: float | None = key(
+        None,
+        "time over which the turbulence ramps in from calm, (1 - cos(pi t / T)) / 2; 0: "
+        "stationary from t = 0 (absent: the Turbulence FMU's, 10 s)",
+        0.0,
+    )
 
 
 @dataclass(frozen=True)

@@ -36,6 +36,7 @@ CUSTOM = {
     "turbulence.length.v": LENGTH[1],
     "turbulence.length.w": LENGTH[2],
     "turbulence.seed": 1234,
+    "turbulence.rampTime": 0.0,  # the stationary field's statistics (the ramp-in: Rust tests)
 }
 MASTERS = ["fmpy", "libcosim", "ecos"]
 

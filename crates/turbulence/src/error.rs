@@ -36,6 +36,9 @@ pub enum TurbulenceError {
     /// A gust start time (s) that is NaN or infinite.
     #[error("gust start time {0} s refused: not finite")]
     GustStart(f64),
+    /// A ramp-in time (s) that is negative or not finite.
+    #[error("ramp-in time {0} s refused: must be finite and not negative")]
+    RampTime(f64),
     /// The FMU's `gust.axis` Integer is not 1, 2 or 3.
     #[error("gust axis {0} refused: 1 = north, 2 = east, 3 = down")]
     GustAxis(i32),

@@ -7,7 +7,7 @@
 //! - [`gust`]: the 1-cosine gust over the distance flown into it;
 //! - [`noise`]: the seeded generator and its state;
 //! - [`spectrum`]: the closed-form spectra and autocorrelations (what the field must reproduce);
-//! - [`Field`]: all of it over time, as the FMU flies it.
+//! - [`Field`]: all of it over time, as the FMU flies it, with an optional ramp-in.
 //!
 //! Frames: u is the air velocity along the heading, v to the right of it, w down (the along-track
 //! frame of the low-altitude model, taken with the aircraft's heading); the outputs rotate u and v
@@ -35,7 +35,20 @@ pub struct Sample {
     pub wind_ned_m_per_s: [f64; 3],
 }
 
-/// Everything that evolves: the filter states, the distance into the gust, the generator.
+/// The ramp-in factor `(1 - cos(pi t / T)) / 2` of the turbulence at `elapsed_s` into a ramp of
+/// `ramp_s` (1 from `T` on, and always for `T = 0`): zero with zero slope at the start, one with
+/// zero slope at its end, so the wind starts from calm without a step in it or in its rate.
+#[must_use]
+pub fn ramp_in_factor(elapsed_s: f64, ramp_s: f64) -> f64 {
+    if elapsed_s >= ramp_s {
+        1.0
+    } else {
+        0.5 * (1.0 - libm::cos(std::f64::consts::PI * elapsed_s.max(0.0) / ramp_s))
+    }
+}
+
+/// Everything that evolves: the filter states, the distance into the gust, the generator, the
+/// time flown.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FieldParts {
     /// The five scaled Dryden filter states.
@@ -44,6 +57,8 @@ pub struct FieldParts {
     pub gust_distance_m: f64,
     /// The generator's position: what the remaining draws are.
     pub noise: NoiseParts,
+    /// Time flown since the start (the sum of the steps), s.
+    pub elapsed_s: f64,
 }
 
 /// Turbulence and a gust flown through over time.
@@ -54,6 +69,10 @@ pub struct Field {
     state: DrydenState,
     gust_distance_m: f64,
     noise: Noise,
+    /// Ramp-in time of the turbulence, s (0: none).
+    ramp_s: f64,
+    /// Time flown since the start, s.
+    elapsed_s: f64,
     /// The last step's transitions (a pure function of the parameters and the distance).
     transitions: Transitions,
 }
@@ -73,7 +92,7 @@ fn checked_airspeed(v: f64) -> Result<f64, TurbulenceError> {
 
 impl Field {
     /// The field at its start: the filter states drawn from their stationary distribution (the
-    /// first five numbers of the seed's sequence), outside the gust.
+    /// first five numbers of the seed's sequence), outside the gust, without a ramp-in.
     #[must_use]
     pub fn start(params: DrydenParameters, gust: Gust, seed: i32) -> Self {
         let mut noise = Noise::from_seed(seed);
@@ -85,7 +104,30 @@ impl Field {
             state,
             gust_distance_m: 0.0,
             noise,
+            ramp_s: 0.0,
+            elapsed_s: 0.0,
         }
+    }
+
+    /// This field with its turbulence (not the gust, which has its own start) scaled by
+    /// [`ramp_in_factor`] over the first `ramp_s` seconds: an aircraft trimmed in calm air then
+    /// flies into the turbulence instead of meeting its stationary value as a step at t = 0.
+    /// The series is the unramped one, multiplied: the same from `ramp_s` on.
+    ///
+    /// # Errors
+    /// A negative or non-finite `ramp_s`.
+    pub fn ramped_in(mut self, ramp_s: f64) -> Result<Self, TurbulenceError> {
+        if !ramp_s.is_finite() || ramp_s < 0.0 {
+            return Err(TurbulenceError::RampTime(ramp_s));
+        }
+        self.ramp_s = ramp_s;
+        Ok(self)
+    }
+
+    /// The ramp-in time, s (0: none).
+    #[must_use]
+    pub fn ramp_s(&self) -> f64 {
+        self.ramp_s
     }
 
     /// The Dryden intensities and scale lengths the field was started with.
@@ -125,6 +167,7 @@ impl Field {
         }
         self.state.advance(&self.transitions, n);
         self.gust_distance_m += self.gust.distance_in_step(t_s, h_s, v);
+        self.elapsed_s += h_s;
         Ok(())
     }
 
@@ -136,7 +179,8 @@ impl Field {
         if !heading_rad.is_finite() {
             return Err(TurbulenceError::Heading(heading_rad));
         }
-        let [u, v, w] = self.state.components(&self.params);
+        let ramp = ramp_in_factor(self.elapsed_s, self.ramp_s);
+        let [u, v, w] = self.state.components(&self.params).map(|x| ramp * x);
         let (s, c) = libm::sincos(heading_rad);
         let g = self.gust.ned_at(self.gust_distance_m);
         let wind = [u * c - v * s + g[0], u * s + v * c + g[1], w + g[2]];
@@ -160,13 +204,21 @@ impl Field {
             state: self.state,
             gust_distance_m: self.gust_distance_m,
             noise: self.noise.to_parts(),
+            elapsed_s: self.elapsed_s,
         }
     }
 
-    /// The field from saved parts and the parameters and gust it was saved with: continues exactly
-    /// where [`Field::to_parts`] left off.
-    #[must_use]
-    pub fn from_parts(params: DrydenParameters, gust: Gust, parts: &FieldParts) -> Self {
+    /// The field from saved parts and the parameters, gust and ramp-in time it was saved with:
+    /// continues exactly where [`Field::to_parts`] left off.
+    ///
+    /// # Errors
+    /// A negative or non-finite `ramp_s`.
+    pub fn from_parts(
+        params: DrydenParameters,
+        gust: Gust,
+        ramp_s: f64,
+        parts: &FieldParts,
+    ) -> Result<Self, TurbulenceError> {
         Self {
             transitions: Transitions::new(&params, 0.0),
             params,
@@ -174,6 +226,9 @@ impl Field {
             state: parts.state,
             gust_distance_m: parts.gust_distance_m,
             noise: Noise::from_parts(&parts.noise),
+            ramp_s: 0.0,
+            elapsed_s: parts.elapsed_s,
         }
+        .ramped_in(ramp_s)
     }
 }

@@ -4,7 +4,7 @@
 
 use turbulence::dryden::{first_order_transition, second_order_transition, SECOND_ORDER_OUTPUT};
 use turbulence::spectrum::transverse_autocorrelation;
-use turbulence::{DrydenParameters, Field, Gust, GustAxis, TurbulenceError};
+use turbulence::{ramp_in_factor, DrydenParameters, Field, Gust, GustAxis, TurbulenceError};
 
 type M2 = [[f64; 2]; 2];
 
@@ -143,13 +143,68 @@ fn restored_parts_replay_bit_for_bit() {
     series(&mut a, 333, 0.02, 30.0);
     let saved = a.to_parts();
     let rest = series(&mut a, 400, 0.02, 30.0);
-    let mut b = Field::from_parts(params(), no_gust(), &saved);
+    let mut b = Field::from_parts(params(), no_gust(), 0.0, &saved).unwrap();
     let replay = series(&mut b, 400, 0.02, 30.0);
     assert!(rest
         .iter()
         .flatten()
         .zip(replay.iter().flatten())
         .all(|(x, y)| x.to_bits() == y.to_bits()));
+}
+
+#[test]
+fn a_ramp_in_scales_the_same_series_from_calm_to_whole() {
+    // Steps of 0.01 s at 30 m/s over a 5 s ramp: the ramped series is the unramped one times
+    // (1 - cos(pi t / 5)) / 2 at the end of each step, to rounding (1e-13 m/s: the heading rotation
+    // of the scaled components and the time summed step by step).
+    let (h, ramp_s) = (0.01, 5.0);
+    let mut plain = Field::start(params(), no_gust(), 21);
+    let mut ramped = Field::start(params(), no_gust(), 21)
+        .ramped_in(ramp_s)
+        .unwrap();
+    assert_eq!(ramped.sample(0.3).unwrap().wind_ned_m_per_s, [0.0; 3]);
+    let a = series(&mut plain, 1000, h, 30.0);
+    let b = series(&mut ramped, 1000, h, 30.0);
+    for (k, (x, y)) in a.iter().zip(&b).enumerate() {
+        let t = (k + 1) as f64 * h;
+        let f = 0.5 * (1.0 - (std::f64::consts::PI * t / ramp_s).cos());
+        let f = if t >= ramp_s - 1e-9 { 1.0 } else { f };
+        for i in 0..3 {
+            assert!((y[i] - f * x[i]).abs() <= 1e-13, "t {t} axis {i}");
+        }
+    }
+    // From the ramp's end on, bit for bit the unramped series.
+    assert!(a[500..].iter().zip(&b[500..]).all(|(x, y)| x == y));
+}
+
+#[test]
+fn the_ramp_in_factor_starts_and_ends_flat() {
+    // Zero value and slope at t = 0, one and zero slope at t = T (the 1-cosine's ends); half way
+    // one half; no ramp (T = 0) is one from the start.
+    let ramp = 8.0;
+    let slope = |t: f64| (ramp_in_factor(t + 1e-6, ramp) - ramp_in_factor(t - 1e-6, ramp)) / 2e-6;
+    assert_eq!(ramp_in_factor(0.0, ramp), 0.0);
+    assert!(slope(1e-6).abs() < 1e-6 && slope(ramp - 1e-6).abs() < 1e-6);
+    assert!((ramp_in_factor(4.0, ramp) - 0.5).abs() < 1e-15);
+    assert_eq!(ramp_in_factor(ramp, ramp), 1.0);
+    assert_eq!(ramp_in_factor(0.0, 0.0), 1.0);
+}
+
+#[test]
+fn a_ramp_in_time_is_checked_and_restored_with_the_parts() {
+    for bad in [-1.0, f64::NAN, f64::INFINITY] {
+        let refused = Field::start(params(), no_gust(), 1).ramped_in(bad);
+        assert!(
+            matches!(refused, Err(TurbulenceError::RampTime(_))),
+            "{bad}"
+        );
+    }
+    let mut a = Field::start(params(), no_gust(), 4).ramped_in(3.0).unwrap();
+    series(&mut a, 100, 0.01, 30.0); // 1 s into the 3 s ramp
+    let saved = a.to_parts();
+    let rest = series(&mut a, 400, 0.01, 30.0);
+    let mut b = Field::from_parts(params(), no_gust(), 3.0, &saved).unwrap();
+    assert_eq!(series(&mut b, 400, 0.01, 30.0), rest);
 }
 
 #[test]

@@ -5,7 +5,8 @@
 //! `documentation/index.html` and `docs/turbulence.md`):
 //! - fmi2ExitInitializationMode resolves the intensities and lengths (the standard's for
 //!   `turbulence.intensity` 1-3) and draws the filter states from their stationary distribution
-//!   with the seed; in initialisation mode the outputs preview exactly that start.
+//!   with the seed; in initialisation mode the outputs preview exactly that start. The
+//!   turbulence is ramped in over `turbulence.rampTime` (the outputs start from calm).
 //! - Each fmi2DoStep advances the field by `airspeed * h` (the inputs held over the step) and
 //!   publishes the wind at the step's end, turned to north/east with the heading of the step.
 //!   The outputs have no direct feed-through (`dependencies=""`).
@@ -60,11 +61,13 @@ impl Turbulence {
     /// The field at the start from the current parameters (what initialisation mode shows and
     /// where stepping begins).
     fn start_field(&self) -> Result<Field, ModelError> {
-        Ok(Field::start(
+        Field::start(
             self.settings.dryden()?,
             self.settings.gust()?,
             self.settings.seed,
-        ))
+        )
+        .ramped_in(self.settings.ramp_s)
+        .map_err(|e| ModelError::Error(e.to_string()))
     }
 
     fn publish(&self, field: &Field) -> Result<[f64; N_OUTPUTS], ModelError> {
@@ -149,7 +152,7 @@ impl Model for Turbulence {
         let field = self.start_field()?;
         let p = field.parameters();
         log.event(&format!(
-            "Dryden turbulence, seed {}: sigma u {:.4} v {:.4} w {:.4} m/s, L u {:.2} v {:.2} w {:.2} m; gust {} m/s over {} m from t = {} s",
+            "Dryden turbulence, seed {}: sigma u {:.4} v {:.4} w {:.4} m/s, L u {:.2} v {:.2} w {:.2} m, ramped in over {} s; gust {} m/s over {} m from t = {} s",
             self.settings.seed,
             p.sigma_m_per_s[0],
             p.sigma_m_per_s[1],
@@ -157,6 +160,7 @@ impl Model for Turbulence {
             p.length_m[0],
             p.length_m[1],
             p.length_m[2],
+            self.settings.ramp_s,
             self.settings.gust_amplitude_m_per_s,
             self.settings.gust_length_m,
             self.settings.gust_start_time_s,

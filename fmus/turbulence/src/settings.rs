@@ -21,6 +21,8 @@ pub struct Settings {
     pub gust_length_m: f64,
     pub gust_start_time_s: f64,
     pub gust_axis: i32,
+    /// Ramp-in time of the turbulence, s (0: none).
+    pub ramp_s: f64,
 }
 
 /// The two inputs, as last set.
@@ -31,7 +33,7 @@ pub struct Inputs {
 }
 
 /// Number of Real parameters (the state bytes store them in [`Settings::reals`] order).
-pub const N_REAL_PARAMETERS: usize = 11;
+pub const N_REAL_PARAMETERS: usize = 12;
 
 fn refuse(vr: u32, value: f64, why: &str) -> ModelError {
     ModelError::Error(format!("{} = {value} refused: {why}", name_of(vr)))
@@ -59,6 +61,7 @@ impl Settings {
             gust_length_m: start::GUST_LENGTH,
             gust_start_time_s: start::GUST_START_TIME,
             gust_axis: start::GUST_AXIS,
+            ramp_s: start::TURBULENCE_RAMP_TIME,
         }
     }
 
@@ -75,6 +78,7 @@ impl Settings {
             vr::GUST_AMPLITUDE => &mut self.gust_amplitude_m_per_s,
             vr::GUST_LENGTH => &mut self.gust_length_m,
             vr::GUST_START_TIME => &mut self.gust_start_time_s,
+            vr::TURBULENCE_RAMP_TIME => &mut self.ramp_s,
             _ => return None,
         })
     }
@@ -88,8 +92,8 @@ impl Settings {
     /// Sets a Real parameter after checking it; `Ok(false)` if `vr` is not one.
     ///
     /// # Errors
-    /// A non-finite value; a negative sigma, altitude or wind speed; a length that is not
-    /// positive. Nothing changes.
+    /// A non-finite value; a negative sigma, altitude, wind speed or ramp-in time; a length that
+    /// is not positive. Nothing changes.
     pub fn set_real(&mut self, vr: u32, value: f64) -> Result<bool, ModelError> {
         let Some(slot) = self.real_mut(vr) else {
             return Ok(false);
@@ -103,6 +107,7 @@ impl Settings {
             | vr::TURBULENCE_SIGMA_W
             | vr::TURBULENCE_ALTITUDE
             | vr::TURBULENCE_WIND_AT20FT
+            | vr::TURBULENCE_RAMP_TIME
                 if value < 0.0 =>
             {
                 return Err(refuse(vr, value, "must not be negative"));
@@ -202,6 +207,7 @@ impl Settings {
             self.gust_amplitude_m_per_s,
             self.gust_length_m,
             self.gust_start_time_s,
+            self.ramp_s,
         ]
     }
 
@@ -217,6 +223,7 @@ impl Settings {
             gust_length_m: a[9],
             gust_start_time_s: a[10],
             gust_axis: ints[2],
+            ramp_s: a[11],
         }
     }
 }

@@ -1,6 +1,6 @@
 //! The model's FMU-state bytes: a fixed-size little-endian image of every parameter, the inputs
-//! and, when running, the field (filter states, distance into the gust, the generator's key,
-//! stream and position) and the published outputs. The FMI layer frames it (version, length,
+//! and, when running, the field (filter states, distance into the gust, time flown, the
+//! generator's key, stream and position) and the published outputs. The FMI layer frames it (version, length,
 //! checksum); this format still checks its own version and length so that bytes from another
 //! model or version are refused rather than misread.
 
@@ -9,9 +9,10 @@ use crate::{Running, N_OUTPUTS};
 use fmi2::payload::{PayloadError, PayloadReader, PayloadWriter};
 use turbulence::{DrydenState, Field, FieldParts, NoiseParts};
 
-const VERSION: u8 = 1;
-/// f64 values: parameters, 2 inputs, 5 filter states, gust distance, published outputs.
-const N_F64: usize = N_REAL_PARAMETERS + 2 + 5 + 1 + N_OUTPUTS;
+const VERSION: u8 = 2;
+/// f64 values: parameters, 2 inputs, 5 filter states, gust distance, time flown, published
+/// outputs.
+const N_F64: usize = N_REAL_PARAMETERS + 2 + 5 + 1 + 1 + N_OUTPUTS;
 /// version + f64 values + 3 i32 (seed, intensity, axis) + running flag + key (32) + stream (u64)
 /// + word position (u128).
 const LEN: usize = 1 + 8 * N_F64 + 3 * 4 + 1 + 32 + 8 + 16;
@@ -48,6 +49,7 @@ pub(crate) fn encode(settings: &Settings, inputs: &Inputs, running: Option<&Runn
                     stream: 0,
                     word_pos: 0,
                 },
+                elapsed_s: 0.0,
             },
             [0.0; N_OUTPUTS],
         ),
@@ -55,6 +57,7 @@ pub(crate) fn encode(settings: &Settings, inputs: &Inputs, running: Option<&Runn
     );
     w.f64s(&parts.state.0);
     w.f64(parts.gust_distance_m);
+    w.f64(parts.elapsed_s);
     w.f64s(&published);
     w.bytes(&parts.noise.key);
     w.u64(parts.noise.stream);
@@ -81,6 +84,7 @@ pub(crate) fn decode(bytes: &[u8]) -> Result<(Settings, Inputs, Option<Running>)
     let mut z = [0.0; 5];
     r.fill(&mut z)?;
     let gust_distance_m = r.f64()?;
+    let elapsed_s = r.f64()?;
     let mut published = [0.0; N_OUTPUTS];
     r.fill(&mut published)?;
     let noise = NoiseParts {
@@ -97,6 +101,12 @@ pub(crate) fn decode(bytes: &[u8]) -> Result<(Settings, Inputs, Option<Running>)
     let invalid = |e: fmi2::ModelError| StateError::Invalid(e.to_string());
     let dryden = settings.dryden().map_err(invalid)?;
     let gust = settings.gust().map_err(invalid)?;
+    if !(settings.ramp_s >= 0.0 && settings.ramp_s.is_finite()) {
+        return Err(StateError::Invalid(format!(
+            "ramp-in time {} s is negative or not finite",
+            settings.ramp_s
+        )));
+    }
     if inputs.airspeed_m_per_s < 0.0 {
         return Err(StateError::Invalid(format!(
             "airspeed {} m/s is negative",
@@ -108,11 +118,11 @@ pub(crate) fn decode(bytes: &[u8]) -> Result<(Settings, Inputs, Option<Running>)
             state: DrydenState(z),
             gust_distance_m,
             noise,
+            elapsed_s,
         };
-        Some(Running {
-            field: Field::from_parts(dryden, gust, &parts),
-            published,
-        })
+        let field = Field::from_parts(dryden, gust, settings.ramp_s, &parts)
+            .map_err(|e| StateError::Invalid(e.to_string()))?;
+        Some(Running { field, published })
     } else {
         None
     };

@@ -101,12 +101,36 @@ fn applied_parameters_show_the_standards_values() {
 
 #[test]
 fn initialisation_previews_the_start_the_run_takes() {
+    // Without a ramp-in the start is the stationary draw.
     let (mut m, log) = moderate(42);
+    m.set_real(vr::TURBULENCE_RAMP_TIME, 0.0, &log).unwrap();
     m.enter_initialization(&log).unwrap();
     let preview = outputs(&m);
     assert!(preview[..6].iter().all(|x| *x != 0.0));
     m.exit_initialization(&log).unwrap();
     assert_eq!(bits(&[preview]), bits(&[outputs(&m)]));
+}
+
+#[test]
+fn by_default_the_turbulence_ramps_in_from_calm() {
+    // The default ramp-in (10 s): calm at the start and in the preview, then the stationary
+    // series scaled by (1 - cos(pi t / T)) / 2, and the unramped one from T on (bit for bit).
+    assert_eq!(start::TURBULENCE_RAMP_TIME, 10.0);
+    let (mut ramped, log) = moderate(42);
+    ramped.enter_initialization(&log).unwrap();
+    assert!(outputs(&ramped).iter().all(|x| *x == 0.0));
+    ramped.exit_initialization(&log).unwrap();
+    assert!(outputs(&ramped).iter().all(|x| *x == 0.0));
+    let (mut plain, _) = moderate(42);
+    plain.set_real(vr::TURBULENCE_RAMP_TIME, 0.0, &log).unwrap();
+    plain.exit_initialization(&log).unwrap();
+    let (a, b) = (fly(&mut ramped, &log, 0.0, 0.05, 400), fly(&mut plain, &log, 0.0, 0.05, 400));
+    let quarter = 0.5 * (1.0 - (std::f64::consts::PI * 0.25).cos()); // t = 2.5 s (row 49)
+    for i in 0..6 {
+        assert!((a[49][i] - quarter * b[49][i]).abs() < 1e-12, "axis {i}");
+    }
+    assert_eq!(bits(&a[200..]), bits(&b[200..]));
+    assert!(ramped.set_real(vr::TURBULENCE_RAMP_TIME, -1.0, &log).is_err());
 }
 
 #[test]
