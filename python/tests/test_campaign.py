@@ -19,6 +19,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import polars as pl
 import pytest
 
@@ -107,7 +108,8 @@ def rows(out: Path) -> pl.DataFrame:
 def six(tmp_path_factory):
     folder = tmp_path_factory.mktemp("six")
     path = write_campaign(folder, SIX)
-    proc = campaign(str(path), "--workers", "2", "--out", str(folder / "out"), "--dashboard", ":0")
+    out = str(folder / "out")
+    proc = campaign(str(path), "--workers", "2", "--out", out, "--dashboard", ":0", "--signals")
     return path, folder / "out", proc
 
 
@@ -161,6 +163,21 @@ def test_a_row_holds_the_numbers_of_a_direct_run_of_the_same_flight(six, tmp_pat
     assert r["final_altitude_error_ft"] == s["final_altitude_error_ft"]
     assert r["worst_heading_error_deg"] == s["worst_heading_error_deg"]
     assert r["worst_rotor_speed_pct"] == s["rpm_excursion"]["max_abs_percent"]
+    # --signals: the flight's signals file holds its signals.csv, every column to the bit.
+    signals = pl.read_parquet(out / "signals" / f"{r['run_id']}.parquet")
+    with open(tmp_path / s["scenario"] / "signals.csv") as f:
+        header = f.readline().rstrip("\n").split(",")
+    csv = np.loadtxt(tmp_path / s["scenario"] / "signals.csv", delimiter=",", skiprows=1)
+    assert signals.columns == header
+    assert np.array_equal(signals.to_numpy(), csv)
+
+
+def test_signals_are_written_for_the_flights_flown_only(six) -> None:
+    _, out, _ = six
+    df = rows(out)
+    flown = set(df.filter(pl.col("status") == "ok")["run_id"])
+    assert {p.stem for p in (out / "signals").glob("*.parquet")} == flown  # not the 140 kt ones
+    assert not list((out / "signals").glob("*.part"))
 
 
 # --- a scheduler and two workers over loopback --------------------------------------------------

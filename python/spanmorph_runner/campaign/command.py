@@ -68,6 +68,11 @@ def add_parser(sub) -> None:
         metavar="ADDRESS",
         help="the local cluster's dashboard (default %(default)s; :0 any free port)",
     )
+    c.add_argument(
+        "--signals",
+        action="store_true",
+        help="every flown flight's signals to DIR/signals/<run id>.parquet (as signals.csv)",
+    )
     c.add_argument("--progress", action="store_true", help="progress bar even when not a terminal")
     c.add_argument("--no-figures", action="store_true")
     c.set_defaults(func=_cmd_campaign)
@@ -153,9 +158,8 @@ def _fly(a: argparse.Namespace, camp: definition.Campaign, todo, table: store.Ru
             file=sys.stderr,
         )
         t1 = time.perf_counter()
-        _collect(
-            client, a.ssp, camp, todo, table, Bar(len(todo), sys.stderr.isatty() or a.progress)
-        )
+        bar = Bar(len(todo), sys.stderr.isatty() or a.progress)
+        _collect(client, a.ssp, camp, todo, table, bar, a.signals)
         flying = time.perf_counter() - t1
         print(
             f"{len(todo)} flights in {flying:.1f} s on {workers} workers: "
@@ -168,7 +172,7 @@ def _fly(a: argparse.Namespace, camp: definition.Campaign, todo, table: store.Ru
             cluster.close()
 
 
-def _submit(client, camp: definition.Campaign, sha: str, f: definition.Flight, tag: str):
+def _submit(client, camp: definition.Campaign, sha: str, f: definition.Flight, tag: str, signals):
     return client.submit(
         task.fly,
         sha,
@@ -177,15 +181,17 @@ def _submit(client, camp: definition.Campaign, sha: str, f: definition.Flight, t
         f.stop_s,
         camp.step_s,
         camp.timeout_s,
+        signals,
         key=f"flight-{f.run_id}-{tag}",
         pure=False,
     )
 
 
-def _collect(client, ssp: Path, camp, todo, table: store.RunsTable, bar) -> None:
+def _collect(client, ssp: Path, camp, todo, table: store.RunsTable, bar, signals=False) -> None:
     """The flights submitted as workers free up, never more than the cluster's threads at once
     (a worker holds only the flight it flies: one queued behind it would die with it, and 10^5
-    futures are not held at once), each row into `table` as it arrives."""
+    futures are not held at once), each row into `table` as it arrives (after its signals file,
+    with `signals`: a row in the table has its file)."""
     from distributed import as_completed
 
     ssp_bytes = ssp.read_bytes()
@@ -200,7 +206,7 @@ def _collect(client, ssp: Path, camp, todo, table: store.RunsTable, bar) -> None
 
     def top_up() -> None:
         for f in itertools.islice(queue, max(0, watch.threads - len(futures))):
-            fut = _submit(client, camp, sha, f, tag)
+            fut = _submit(client, camp, sha, f, tag, signals)
             futures[fut] = f
             pending.add(fut)
 
@@ -212,6 +218,7 @@ def _collect(client, ssp: Path, camp, todo, table: store.RunsTable, bar) -> None
             top_up()  # the next flights start while these rows are written
             for fut, result, f in done:
                 row = _row(fut, result, f, watch.hung.get(fut.key))
+                store.write_signals(table.path.parent, f.run_id, row.pop(task.SIGNALS, None))
                 table.add(row | {"index": f.index} | f.inputs)
                 bar.update(row["status"])
     finally:

@@ -15,6 +15,7 @@ import polars as pl
 from spanmorph_runner.campaign.task import METRICS
 
 FILE = "runs.parquet"
+SIGNALS_FOLDER = "signals"
 # The columns every row has besides the varied inputs, with their types (a column that is null
 # in every row so far still has its type).
 SCHEMA = (
@@ -76,3 +77,16 @@ class RunsTable:
         self.table.write_parquet(part)
         part.replace(self.path)
         self.written_at = time.monotonic()
+
+
+def write_signals(folder: Path, run_id: str, parquet: bytes | None) -> Path | None:
+    """A flight's signals to `folder/signals/<run_id>.parquet` (written whole, then renamed into
+    place); nothing without them."""
+    if parquet is None:
+        return None
+    path = Path(folder) / SIGNALS_FOLDER / f"{run_id}.parquet"
+    path.parent.mkdir(exist_ok=True)
+    part = path.with_name(f"{path.name}.{os.getpid()}.part")
+    part.write_bytes(parquet)
+    part.replace(path)
+    return path

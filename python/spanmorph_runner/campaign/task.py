@@ -14,6 +14,7 @@ the flight comes to is its status: "ok", "departed" (a departure bound stopped i
 
 from __future__ import annotations
 
+import io
 import os
 import tempfile
 import threading
@@ -113,12 +114,30 @@ def fly(
     stop_s: float,
     step_s: float,
     timeout_s: float,
+    signals: bool = False,
 ) -> dict:
     """The row of one flight: run id, status, reason, the summary's metrics, wall time, and the
-    worker that flew it."""
+    worker that flew it; with `signals`, under SIGNALS the flight's signals as Parquet bytes (what
+    was flown, to a departure too; none for a flight that gave no run)."""
     with _ONE_AT_A_TIME:
-        row = _flight(ssp_sha256, run_id, scenario, stop_s, step_s, timeout_s)
+        row = _flight(ssp_sha256, run_id, scenario, stop_s, step_s, timeout_s, signals)
     return row | {"worker": _worker_address()}
+
+
+# The row's key of the signals' Parquet bytes (taken out before the row is stored).
+SIGNALS = "signals_parquet"
+
+
+def signals_parquet(run: cosim.RunResult) -> bytes:
+    """Every recorded signal of a flight as Parquet (zstd): the columns and units of its
+    signals.csv (`time [s]`, `vehicle.altitude [m]`, ...), SI, every bit kept."""
+    import polars as pl
+
+    header = ["time [s]"] + [f"{c.name} [{c.unit or '1'}]" for c in run.columns]
+    columns = [run.time_s, *run.values.T]
+    buf = io.BytesIO()
+    pl.DataFrame(dict(zip(header, columns, strict=True))).write_parquet(buf, compression="zstd")
+    return buf.getvalue()
 
 
 def _worker_address() -> str | None:
@@ -130,7 +149,7 @@ def _worker_address() -> str | None:
         return None
 
 
-def _flight(ssp_sha256, run_id, scenario, stop_s, step_s, timeout_s) -> dict:
+def _flight(ssp_sha256, run_id, scenario, stop_s, step_s, timeout_s, signals) -> dict:
     from spanmorph_runner.cli import fly_plan
 
     t0 = time.perf_counter()
@@ -154,4 +173,6 @@ def _flight(ssp_sha256, run_id, scenario, stop_s, step_s, timeout_s) -> dict:
     row["controller_health_ok"] = s.get("health", {}).get("ok")
     row["init_wall_s"], row["stepping_wall_s"] = run.init_wall_s, run.wall_s
     row["wall_s"] = time.perf_counter() - t0
+    if signals:
+        row[SIGNALS] = signals_parquet(run)
     return row
