@@ -124,13 +124,18 @@ fn by_default_the_turbulence_ramps_in_from_calm() {
     let (mut plain, _) = moderate(42);
     plain.set_real(vr::TURBULENCE_RAMP_TIME, 0.0, &log).unwrap();
     plain.exit_initialization(&log).unwrap();
-    let (a, b) = (fly(&mut ramped, &log, 0.0, 0.05, 400), fly(&mut plain, &log, 0.0, 0.05, 400));
+    let (a, b) = (
+        fly(&mut ramped, &log, 0.0, 0.05, 400),
+        fly(&mut plain, &log, 0.0, 0.05, 400),
+    );
     let quarter = 0.5 * (1.0 - (std::f64::consts::PI * 0.25).cos()); // t = 2.5 s (row 49)
     for i in 0..6 {
         assert!((a[49][i] - quarter * b[49][i]).abs() < 1e-12, "axis {i}");
     }
     assert_eq!(bits(&a[200..]), bits(&b[200..]));
-    assert!(ramped.set_real(vr::TURBULENCE_RAMP_TIME, -1.0, &log).is_err());
+    assert!(ramped
+        .set_real(vr::TURBULENCE_RAMP_TIME, -1.0, &log)
+        .is_err());
 }
 
 #[test]
