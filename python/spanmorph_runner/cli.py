@@ -639,6 +639,9 @@ def main(argv: list[str] | None = None) -> int:
     from spanmorph_runner import acceptance
 
     acceptance.add_parser(sub)
+    from spanmorph_runner.campaign import command as campaign
+
+    campaign.add_parser(sub)
     for command in sub.choices.values():
         add_global_options(command, None, None)
     a = p.parse_args(argv)
