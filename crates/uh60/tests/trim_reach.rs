@@ -59,6 +59,22 @@ fn check(r: &TrimResult, what: &str) {
                 };
                 assert!(at_stop, "{what}: {}", r.message);
             }
+            TrimLimit::LevelFlightEnds {
+                airspeed_m_per_s,
+                collective_pct,
+                power_required_w,
+                power_available_w,
+                ..
+            } => {
+                // The curve ends short of the request, near power or the collective's stop.
+                assert!(*airspeed_m_per_s < r.request.airspeed_m_per_s, "{what}");
+                let power_fraction = power_available_w.map_or(0.0, |a| power_required_w / a);
+                assert!(
+                    power_fraction >= 0.9 || *collective_pct >= 90.0,
+                    "{what}: {}",
+                    r.message
+                );
+            }
             _ => {}
         }
     }
@@ -123,6 +139,33 @@ fn collective_stop_in_a_hot_high_heavy_hover() {
         "{}",
         r.message
     );
+}
+
+/// 140 kt, 20,000 lb on the short rotor: the attempt at 140 kt stalls far from any equilibrium;
+/// the trim curve from hover ends near 60 kt with the collective at its top stop, and that is the
+/// limit named (before: "no equilibrium found and no control, power or rotor limit reached").
+#[test]
+fn level_flight_ends_at_the_collective_stop_heavy_short_rotor() {
+    let r = at(&vehicle(20_000.0), 140.0, 22.8, 200.0, 0.0);
+    assert!(!r.converged);
+    check(&r, "140 kt 20,000 lb 22.8 ft");
+    match r.limits.as_slice() {
+        [TrimLimit::LevelFlightEnds {
+            airspeed_m_per_s,
+            collective_pct,
+            ..
+        }] => {
+            // The grid's 60 kt point at this weight and radius trims (docs/results.md), 80 kt
+            // does not: the end lies between.
+            let kt = airspeed_m_per_s / KT_TO_M_PER_S;
+            assert!((60.0..80.0).contains(&kt), "{kt} kt: {}", r.message);
+            assert!(*collective_pct >= 90.0, "{}", r.message);
+        }
+        other => panic!("{other:?}: {}", r.message),
+    }
+    let line = r.ensure_converged().expect_err("refused").to_string();
+    assert!(line.contains("level flight ends near"), "{line}");
+    assert!(line.contains("the collective's top stop"), "{line}");
 }
 
 fn long() -> bool {

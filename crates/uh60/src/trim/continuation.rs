@@ -12,11 +12,24 @@ use super::options::TrimOptions;
 use super::request::{TrimError, TrimRequest};
 use crate::units::KT_TO_M_PER_S;
 
-/// The target's attempt after continuation, the Newton iterations spent on the way and a note.
+/// The target's attempt after continuation, the Newton iterations spent on the way, a note and,
+/// when the walk ended before the target, where the trim curve ended.
 pub struct Continued {
     pub attempt: Attempt,
     pub iterations: usize,
     pub note: String,
+    pub branch_end: Option<BranchEnd>,
+}
+
+/// Where continuation from hover stopped short of the target.
+#[derive(Debug, Clone, Copy)]
+pub struct BranchEnd {
+    /// The farthest equilibrium (in airspeed, then in collective across a fold): airspeed m/s,
+    /// collective %.
+    pub end: (f64, f64),
+    /// The farthest point the walk in airspeed converged at: airspeed m/s, the load power
+    /// the drive train needs there, W.
+    pub powered: (f64, f64),
 }
 
 /// Walks from hover to `req`'s airspeed; `direct` is the failed attempt from the guess, returned
@@ -37,6 +50,7 @@ pub fn run<M: FlightModel + ?Sized>(
             attempt: direct,
             iterations: 0,
             note: String::new(),
+            branch_end: None,
         });
     }
     let hover = at(0.0);
@@ -46,6 +60,7 @@ pub fn run<M: FlightModel + ?Sized>(
             iterations: hovering.iterations,
             attempt: direct,
             note: "continuation in airspeed could not start: the hover does not trim either".into(),
+            branch_end: None,
         });
     }
     let spent = Cell::new(direct.iterations + hovering.iterations);
@@ -58,6 +73,11 @@ pub fn run<M: FlightModel + ?Sized>(
     };
     let (reached, seed, failed_at_target) = walk(&mut run, hovering, 0.0, target, opts)?;
     let from_kt = seed.request.airspeed_m_per_s / KT_TO_M_PER_S;
+    let seed_end = (seed.request.airspeed_m_per_s, seed.inputs.sticks.collective);
+    let powered = (
+        seed.request.airspeed_m_per_s,
+        seed.orbit.observed.load_power_w,
+    );
     let mut across = false;
     let mut fold_end: Option<(f64, f64)> = None;
     let attempt = if reached {
@@ -80,6 +100,10 @@ pub fn run<M: FlightModel + ?Sized>(
         }
     };
     let steps = steps.get();
+    let branch_end = (!attempt.body_converged()).then(|| BranchEnd {
+        end: fold_end.unwrap_or(seed_end),
+        powered,
+    });
     let note = if across {
         format!(
             "reached by continuation in airspeed from hover to {from_kt:.1} kt, then in collective ({steps} steps)"
@@ -102,6 +126,7 @@ pub fn run<M: FlightModel + ?Sized>(
         iterations: spent.get() - attempt.iterations,
         attempt,
         note,
+        branch_end,
     })
 }
 

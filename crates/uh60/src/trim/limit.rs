@@ -105,6 +105,23 @@ pub enum TrimLimit {
     FlapStop,
     /// The rotor did not settle to a periodic orbit: no steady rotor state at this condition.
     RotorNotPeriodic { revolutions: usize, defect: f64 },
+    /// Level flight ends before the requested airspeed: continuation from hover found no
+    /// equilibrium beyond `airspeed_m_per_s`, and there the aircraft is near a limit (within
+    /// [`NEAR_LIMIT_FRACTION`] of its power or of the collective's top stop). Named where the
+    /// attempt at the requested airspeed, far past the last equilibrium, stops without reaching
+    /// a limit at its own iterate.
+    LevelFlightEnds {
+        /// The farthest airspeed with an equilibrium (of the trim curve from hover), m/s.
+        airspeed_m_per_s: f64,
+        /// The collective there, %.
+        collective_pct: f64,
+        /// The last airspeed the whole trim (rigid body and engine) converged at, m/s, and the
+        /// shaft power the drive train needs there, W.
+        powered_airspeed_m_per_s: f64,
+        power_required_w: f64,
+        /// What the engines give at full throttle, W (`None`: the model does not say).
+        power_available_w: Option<f64>,
+    },
     /// The solver stopped without reaching any of the limits above (kept so that a failure is
     /// never hidden; the trim's reach work aims to leave it unused).
     Solver {
@@ -116,7 +133,36 @@ pub enum TrimLimit {
     },
 }
 
+/// How near a limit the end of level flight must be to name it (power required over power
+/// available, or collective over its travel): within 10 %. Further from both, the end of the
+/// trim curve is not explained by a limit and the refusal stays a solver failure.
+pub const NEAR_LIMIT_FRACTION: f64 = 0.9;
+
 impl TrimLimit {
+    /// The end of level flight at `end` (the farthest equilibrium: airspeed, collective %) and
+    /// `powered` (the farthest whole trim: airspeed, load power W), if either power or the
+    /// collective is within [`NEAR_LIMIT_FRACTION`] of its limit; else `None`.
+    #[must_use]
+    pub fn level_flight_ends(
+        end: (f64, f64),
+        powered: (f64, f64),
+        power_available_w: Option<f64>,
+    ) -> Option<Self> {
+        let (airspeed_m_per_s, collective_pct) = end;
+        let (powered_airspeed_m_per_s, power_required_w) = powered;
+        let (_, top) = super::model::CONTROL_TRAVEL_PCT;
+        let power_fraction = power_available_w.map_or(0.0, |a| power_required_w / a);
+        let near =
+            power_fraction >= NEAR_LIMIT_FRACTION || collective_pct / top >= NEAR_LIMIT_FRACTION;
+        near.then_some(TrimLimit::LevelFlightEnds {
+            airspeed_m_per_s,
+            collective_pct,
+            powered_airspeed_m_per_s,
+            power_required_w,
+            power_available_w,
+        })
+    }
+
     /// True for a limit of the aircraft (power, stops, rotor), false for a solver failure.
     pub fn is_physical(&self) -> bool {
         !matches!(self, TrimLimit::Solver { .. })
@@ -172,6 +218,34 @@ impl fmt::Display for TrimLimit {
                 angle.name(),
                 value_rad.to_degrees()
             ),
+            TrimLimit::LevelFlightEnds {
+                airspeed_m_per_s,
+                collective_pct,
+                powered_airspeed_m_per_s,
+                power_required_w,
+                power_available_w,
+            } => {
+                let kt = crate::units::KT_TO_M_PER_S;
+                let (_, top) = super::model::CONTROL_TRAVEL_PCT;
+                let power_fraction = power_available_w.map_or(0.0, |a| power_required_w / a);
+                let nearer = if power_fraction > collective_pct / top {
+                    "power"
+                } else {
+                    "the collective's top stop"
+                };
+                write!(
+                    f,
+                    "level flight ends near {:.1} kt, at {nearer}: the trim curve from hover has no equilibrium beyond it (collective {collective_pct:.1} % there); at {:.1} kt the drive train needs ",
+                    airspeed_m_per_s / kt,
+                    powered_airspeed_m_per_s / kt
+                )?;
+                power(f, *power_required_w)?;
+                if let Some(a) = power_available_w {
+                    write!(f, " of the engines' ")?;
+                    power(f, *a)?;
+                }
+                Ok(())
+            }
             TrimLimit::FlapStop => write!(f, "blades on their flap stops"),
             TrimLimit::RotorNotPeriodic {
                 revolutions,

@@ -53,7 +53,29 @@ pub fn trim<M: FlightModel + ?Sized>(
     } else {
         vec![c.note]
     };
-    Ok(attempt::result(c.attempt, model, opts, c.iterations, notes))
+    let mut r = attempt::result(c.attempt, model, opts, c.iterations, notes);
+    if let Some(end) = c.branch_end {
+        name_the_end_of_level_flight(&mut r, model, &end);
+    }
+    Ok(r)
+}
+
+/// A refusal at an airspeed past the end of the trim curve whose only limit is the solver's:
+/// the end of level flight is the limit when power or the collective is near its own there.
+fn name_the_end_of_level_flight<M: FlightModel + ?Sized>(
+    r: &mut TrimResult,
+    model: &M,
+    end: &continuation::BranchEnd,
+) {
+    if !matches!(r.limits.as_slice(), [TrimLimit::Solver { .. }]) {
+        return;
+    }
+    let available = model.power_available_w(&attempt::atmosphere(&r.request));
+    if let Some(l) = TrimLimit::level_flight_ends(end.end, end.powered, available) {
+        // The solver's account stays in the message, after the limit.
+        r.message = format!("{}; {l}", r.message);
+        r.limits = vec![l];
+    }
 }
 
 /// Refuses a request the condition cannot be built from.
