@@ -29,7 +29,6 @@ import numpy as np
 from spanmorph_runner import (
     cosim,
     disk,
-    figures,
     flight_plan,
     output,
     pilot,
@@ -46,8 +45,11 @@ from spanmorph_runner.arguments import (
     positive_int,
 )
 from spanmorph_runner.departure import DepartureMonitor
+from spanmorph_runner.lazy import lazy_import
 from spanmorph_runner.scenarios import scenarios
 from spanmorph_runner.ssp import SspError, SspSystem, read_ssp
+
+figures = lazy_import("spanmorph_runner.figures")  # matplotlib: only when a figure is drawn
 
 ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_SSP = ROOT / "dist" / "SpanMorphClosedLoop.ssp"

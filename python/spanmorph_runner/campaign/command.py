@@ -22,8 +22,14 @@ import uuid
 from pathlib import Path
 
 from spanmorph_runner.arguments import positive_float, positive_int
-from spanmorph_runner.campaign import definition, figures, store, task
+from spanmorph_runner.campaign import definition
+from spanmorph_runner.lazy import lazy_import
 from spanmorph_runner.ssp import read_ssp
+
+# dask, polars and matplotlib: only when a campaign is flown.
+figures = lazy_import("spanmorph_runner.campaign.figures")
+store = lazy_import("spanmorph_runner.campaign.store")
+task = lazy_import("spanmorph_runner.campaign.task")
 
 EXIT_INTERRUPTED = 130
 # The cluster's settings a campaign relies on (a LocalCluster gets them; a scheduler and workers

@@ -19,12 +19,18 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-from scipy import signal as sps
 
 from spanmorph_runner import staging
 from spanmorph_runner.arguments import finite_float
-from spanmorph_runner.hq import ads33, boundaries, flights, linear, spectral
+from spanmorph_runner.hq import boundaries, flights
+from spanmorph_runner.lazy import lazy_import
 from spanmorph_runner.ssp import SspError, read_ssp
+
+# scipy: only when the command runs.
+sps = lazy_import("scipy.signal")
+ads33 = lazy_import("spanmorph_runner.hq.ads33")
+linear = lazy_import("spanmorph_runner.hq.linear")
+spectral = lazy_import("spanmorph_runner.hq.spectral")
 
 RADIUS_RANGE_FT = (22.8, 31.5)
 DEFAULT_SWEEP = flights.Sweep()
