@@ -30,7 +30,7 @@ from xml.etree import ElementTree
 
 import numpy as np
 
-from spanmorph_runner import cosim, staging
+from spanmorph_runner import cosim, diagnosis, staging
 from spanmorph_runner.arguments import finite_float, positive_int
 from spanmorph_runner.ssp import read_ssp
 from spanmorph_runner.units import to_si
@@ -52,13 +52,18 @@ MAX_ALTITUDE_LOSS_FT = 20.0
 MAX_GROUND_SPEED_ERROR_KT = 2.0
 MAX_HEADING_ERROR_DEG = 2.0
 MAX_ROTOR_SPEED_ERROR_PCT = 2.0
-SIGNALS = (
-    "vehicle.altitude",
-    "vehicle.groundSpeed.longitudinal",
-    "vehicle.groundSpeed.lateral",
-    "vehicle.euler.psi",
-    "vehicle.rotor.omega",
-    "actuator.rotor.radius",
+SIGNALS = tuple(
+    dict.fromkeys(
+        (
+            "vehicle.altitude",
+            "vehicle.groundSpeed.longitudinal",
+            "vehicle.groundSpeed.lateral",
+            "vehicle.euler.psi",
+            "vehicle.rotor.omega",
+            "actuator.rotor.radius",
+            *diagnosis.SIGNALS.values(),  # the limits a failed flight reached
+        )
+    )
 )
 RUN_TIMEOUT_S = 3600
 PYTHON_DIR = Path(__file__).resolve().parents[1]
@@ -168,6 +173,8 @@ class Outcome:
     heading_deg: float | None = None
     rotor_speed_pct: float | None = None
     passed: bool = False
+    # The physical limits the aircraft reached (`diagnosis.first_limits`), for a failed flight.
+    limits: str | None = None
     rows: dict | None = field(default=None, repr=False)
 
 
@@ -198,6 +205,9 @@ def judge(master: str, rows: dict[str, list[float]]) -> Outcome:
         and o.heading_deg <= MAX_HEADING_ERROR_DEG
         and o.rotor_speed_pct <= MAX_ROTOR_SPEED_ERROR_PCT
     )
+    if not o.passed:
+        s = {k: a[v] for k, v in diagnosis.SIGNALS.items() if v in a}
+        o.limits = diagnosis.first_limits(a["time"], s) or None
     return o
 
 
@@ -297,7 +307,9 @@ def _cell(o: Outcome) -> str:
         f"{o.ground_speed_lateral_kt:.2f} / {o.heading_deg:.2f} / {o.rotor_speed_pct:.2f}"
     )
     if o.error:
-        text += f" (stopped at {o.flown_s:.1f} s)"
+        text += f" (stopped at {o.flown_s:.1f} s: {o.error})"
+    if o.limits:
+        text += f"; {o.limits}"
     return text
 
 

@@ -9,6 +9,10 @@ Without the controller in the loop the altitude and heading references are the t
 the ground speeds, which nothing holds then (nor with the outer loop off), are not checked. Bank
 and pitch are absolute; the rotor speed is measured from its trim value. A non-finite output of the
 vehicle is a departure too.
+
+The message names the bound crossed, and after it the physical limits the aircraft was at by then
+(`diagnosis.py`: a stalled rotor, the throttle at its full stop), which are the cause where the
+bound is only the last symptom.
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from spanmorph_runner import diagnosis
 from spanmorph_runner.cosim import Column, Stop
 from spanmorph_runner.scenario_schema import Limits
 from spanmorph_runner.units import DEG_PER_RAD, FT_PER_M, KT_PER_MPS, to_si
@@ -101,6 +106,7 @@ class DepartureMonitor:
         self.i = {k: names[v] for k, v in VEHICLE.items()}
         self.ref = {k: names[v] for k, v in REFERENCES.items() if v in names}
         self.vehicle_columns = [i for i, c in enumerate(columns) if c.component == "vehicle"]
+        self.names = names
         # Running integrals of the vertical-speed and yaw-rate references up to the last row.
         self.int_vz = self.int_r = 0.0
 
@@ -148,4 +154,7 @@ class DepartureMonitor:
             cause, to_paper, unit = CHECKS[j]
             bound = float(self.bounds[j, 0])
             reason = f"{cause} {e[j, k] * to_paper:.1f} {unit} (bound {bound * to_paper:g})"
-        return Stop(t, "departure", f"{reason} at t = {t:.2f} s")
+        reason = f"{reason} at t = {t:.2f} s"
+        rows = slice(0, i0 + k + 1)
+        limits = diagnosis.explain(time_s[rows], diagnosis.signals_of(self.names, values[rows]))
+        return Stop(t, "departure", f"{reason}; {limits}" if limits else reason)

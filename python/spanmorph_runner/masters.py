@@ -142,17 +142,22 @@ def _step_ecos(sim, set_name: str, signals: list[str], n: int) -> dict:
 
 
 def run_fmpy(ssp: Path, set_name: str, signals: list[str], step_s: float, n: int) -> dict:
-    from spanmorph_runner.cosim import RunError, fly
+    from spanmorph_runner.cosim import RunError, StepFailed, fly
+
+    def rows_of(run) -> dict:
+        rows = {"time": [float(t) for t in run.time_s[1:]]}
+        for s in signals:
+            rows[s] = [float(v) for v in run.get(s)[1:]]
+        return rows
 
     try:
         with tempfile.TemporaryDirectory() as tmp:
             run = fly(read_ssp(ssp), set_name, Path(tmp), n * step_s, step_s)
+    except StepFailed as e:  # what was flown up to the refused step, as the other masters give
+        raise Stopped(rows_of(e.partial), f"fmpy: {e}") from e
     except RunError as e:
         raise Stopped({"time": []} | {s: [] for s in signals}, f"fmpy: {e}") from e
-    rows = {"time": [float(t) for t in run.time_s[1:]]}
-    for s in signals:
-        rows[s] = [float(v) for v in run.get(s)[1:]]
-    return rows
+    return rows_of(run)
 
 
 RUNNERS = {"fmpy": run_fmpy, "libcosim": run_libcosim, "ecos": run_ecos}

@@ -118,6 +118,29 @@ def test_a_pathological_gain_departs(tmp_path: Path) -> None:
     assert s["stop_s"] < 30.0
 
 
+def test_the_60kt_20000lb_retraction_to_22_8ft_departs_in_rotor_stall(tmp_path: Path) -> None:
+    # The stall edge (docs/controller.md): the 22.8 ft rotor at 60 kt trims up to 20,050 lb, so
+    # at 20,000 lb it has no thrust to climb back what the morph cost; the controller's collective
+    # passes the thrust peak and the rotor stalls. The morph starts at t = 5 s (30 s in the
+    # acceptance grid, where everything happens 25 s later) to keep the flight short.
+    scenario = tmp_path / "stall-edge.toml"
+    scenario.write_text(
+        "duration_s = 80.0\n"
+        "[flight]\nairspeed_kt = 60.0\ngross_weight_lb = 20000.0\n"
+        "[morph]\nfrom_ft = 26.8\nto_ft = 22.8\nstart_s = 5.0\nduration_s = 30.0\n"
+    )
+    proc = runner("--out", str(tmp_path), "run", "--scenario", str(scenario), "--no-figures")
+    assert proc.returncode == 3, proc.stderr
+    s = json.loads((tmp_path / "stall-edge" / "summary.json").read_text())
+    reason = s["failure"]["reason"]
+    assert reason.startswith("rotor speed"), reason
+    stall = re.search(r"; rotor stall \(more collective, less thrust\) from t = ([\d.]+) s", reason)
+    assert stall is not None, reason
+    # After the morph (it ends at 35 s), before the departure (43.7 s measured).
+    assert 35.0 < float(stall[1]) < s["failure"]["time_s"], reason
+    assert "throttle at full from t = " in reason, reason
+
+
 def _edited_ssp(tmp_path: Path, edits: dict[str, str]) -> Path:
     """A copy of the SSP with `cruise40-retract.vehicle.ssv` values replaced (name -> value)."""
     out = tmp_path / "edited.ssp"
