@@ -166,10 +166,13 @@ def table_lines(s: dict) -> list[str]:
         rows.insert(0, ("status", f"FAILED ({f['cause']}): {f['reason']}"))
     h = s.get("health")
     if h is not None:
+        # A departure the controller had not flagged by the stop: its health covers the rows
+        # flown, no more.
+        ok = "ok" if s.get("status") != "failed" else f"ok up to the stop (t = {s['stop_s']:.2f} s)"
         rows.append(
             (
                 "controller health",
-                "ok"
+                ok
                 if h["ok"]
                 else f"bad from t = {h['first_bad_time_s']:.2f} s"
                 + (f", code {h['code']}" if "code" in h else "")

@@ -147,3 +147,29 @@ def test_health_reports_the_first_bad_time_code_and_the_controllers_message() ->
     }
     assert summary.health(_run({"controller.health.ok": np.ones(N)})) == {"health": {"ok": True}}
     assert summary.health(_run({})) == {}
+
+
+def test_health_ok_of_a_failed_flight_says_up_to_the_stop() -> None:
+    s = {
+        "scenario": "x",
+        "description": "made up",
+        "status": "failed",
+        "failure": {"cause": "departure", "time_s": 68.71, "reason": "rotor speed ..."},
+        "stop_s": 68.71,
+        "max_altitude_loss_ft": 67.4,
+        "max_altitude_loss_time_s": 68.7,
+        "final_altitude_error_ft": -67.4,
+        "worst_ground_speed_error_kt": {
+            "longitudinal": 0.4,
+            "lateral": 1.2,
+            "vertical_ft_per_min": 868,
+        },
+        "worst_heading_error_deg": 3.0,
+        "rpm_excursion": {"max_rpm": 1.8, "min_rpm": -25.9, "max_abs_percent": 10.0},
+        "thrust_over_initial": {"min": 0.73, "max": 1.01},
+        "health": {"ok": True},
+    }
+    (line,) = [x for x in summary.table_lines(s) if "controller health" in x]
+    assert line.endswith("ok up to the stop (t = 68.71 s)")
+    (line,) = [x for x in summary.table_lines(s | {"status": "ok"}) if "controller health" in x]
+    assert line.endswith("  ok")
