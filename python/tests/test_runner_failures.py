@@ -119,17 +119,24 @@ def test_a_pathological_gain_departs(tmp_path: Path) -> None:
 
 
 def test_the_60kt_20000lb_retraction_to_22_8ft_departs_in_rotor_stall(tmp_path: Path) -> None:
-    # The stall edge (docs/controller.md): the 22.8 ft rotor at 60 kt trims up to 20,050 lb, so
-    # at 20,000 lb it has no thrust to climb back what the morph cost; the controller's collective
-    # passes the thrust peak and the rotor stalls. The morph starts at t = 5 s (30 s in the
-    # acceptance grid, where everything happens 25 s later) to keep the flight short.
-    scenario = tmp_path / "stall-edge.toml"
-    scenario.write_text(
-        "duration_s = 80.0\n"
-        "[flight]\nairspeed_kt = 60.0\ngross_weight_lb = 20000.0\n"
-        "[morph]\nfrom_ft = 26.8\nto_ft = 22.8\nstart_s = 5.0\nduration_s = 30.0\n"
+    # The stall edge (docs/controller.md, scenarios/examples/stall-edge-60kt.toml): the 22.8 ft
+    # rotor at 60 kt trims up to 20,050 lb, so at 20,000 lb it has no thrust to climb back what
+    # the morph cost; the controller's collective passes the thrust peak and the rotor stalls.
+    # The morph starts at t = 5 s instead of 30 s (everything happens 25 s earlier) to keep the
+    # flight short.
+    proc = runner(
+        "--out",
+        str(tmp_path),
+        "run",
+        "examples/stall-edge-60kt",
+        "--morph-start-s",
+        "5",
+        "--duration-s",
+        "80",
+        "--name",
+        "stall-edge",
+        "--no-figures",
     )
-    proc = runner("--out", str(tmp_path), "run", "--scenario", str(scenario), "--no-figures")
     assert proc.returncode == 3, proc.stderr
     s = json.loads((tmp_path / "stall-edge" / "summary.json").read_text())
     reason = s["failure"]["reason"]
