@@ -1,6 +1,8 @@
-//! `export_fmu!`: the 34 C symbols of an FMU, each a one-line forward to [`crate::ffi`].
+//! `export_fmu!`: the 34 FMI 2.0 C symbols of an FMU, each a one-line forward to [`crate::ffi`],
+//! and the 75 FMI 3.0 ones ([`crate::export_fmu3`]).
 
-/// Define the 34 FMI 2.0 Co-Simulation functions of a cdylib for the model type `$model`.
+/// Define the 34 FMI 2.0 Co-Simulation functions and the 75 FMI 3.0 functions of a cdylib for the
+/// model type `$model`.
 ///
 /// Invoke it once, at the crate root of the FMU crate:
 /// ```ignore
@@ -307,5 +309,6 @@ macro_rules! export_fmu {
                 unsafe { ffi::get_string_status::<$model>(c, kind, value) }
             }
         };
+        $crate::export_fmu3!($model);
     };
 }

@@ -15,7 +15,7 @@ use crate::logging::{LogCategory, Logger};
 use crate::model::{InstanceContext, Model};
 use crate::resource;
 use crate::snapshot;
-use crate::state::{Function, State};
+use crate::state::{Api, Function, State};
 use crate::types::*;
 use crate::variables::{VarType, VariableIndex};
 use std::ffi::{c_char, CStr};
@@ -32,7 +32,7 @@ struct FmuState {
     image: Vec<u8>,
 }
 
-fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
+pub(crate) fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
     if p.is_null() {
         None
     } else {
@@ -42,7 +42,7 @@ fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
 }
 
 /// A slice of `n` elements at `p`; never built from NULL. `None` for NULL with `n > 0`.
-unsafe fn slice_in<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn slice_in<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null() {
@@ -53,7 +53,7 @@ unsafe fn slice_in<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     }
 }
 
-unsafe fn slice_out<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(crate) unsafe fn slice_out<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if p.is_null() {
@@ -65,7 +65,7 @@ unsafe fn slice_out<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
 }
 
 /// Run `body` on the instance after the permission check, inside `catch_unwind`.
-unsafe fn with_instance<M: Model>(
+pub(crate) unsafe fn with_instance<M: Model>(
     c: fmi2Component,
     f: Function,
     body: impl FnOnce(&mut Instance<M>) -> fmi2Status,
@@ -89,7 +89,7 @@ unsafe fn with_instance<M: Model>(
         }
         // Verbose: every call, by name and state (formatted only when on, into the logger's
         // buffer: no allocation).
-        let (name, state) = (f.name(), inst.state.name());
+        let (name, state) = (inst.fname(f), inst.state.name());
         inst.logger
             .log_fmt(LogCategory::All, format_args!("{name} in state {state}"));
         body(inst)
@@ -101,7 +101,7 @@ unsafe fn with_instance<M: Model>(
         inst.state = State::Error;
         inst.logger.error(&format!(
             "{}: internal error (panic: {text}); the instance is now in the Error state",
-            f.name()
+            inst.fname(f)
         ));
         fmi2Status::Error
     })
@@ -174,16 +174,6 @@ pub unsafe fn instantiate<M: Model>(
             }
             None => return refuse("the GUID is NULL or not UTF-8"),
         }
-        let variables = match VariableIndex::new(M::VARIABLES) {
-            Ok(v) => v,
-            Err((a, b)) => {
-                return refuse(&format!(
-                    "the model's variable table gives '{}' and '{}' the same {:?} value \
-                     reference {}",
-                    a.name, b.name, a.ty, a.vr
-                ))
-            }
-        };
         let location = if fmu_resource_location.is_null() {
             None
         } else {
@@ -204,44 +194,70 @@ pub unsafe fn instantiate<M: Model>(
                 "fmi2Instantiate: no usable resources folder ({given})"
             ));
         }
-        let ctx = InstanceContext {
-            instance_name: name.to_owned(),
-            resource_dir,
-        };
-        let logger = early;
-        let model = match catch_unwind(AssertUnwindSafe(|| M::instantiate(&ctx, &logger))) {
-            Ok(Ok(m)) => m,
-            Ok(Err(e)) => {
-                logger.error(&format!(
-                    "fmi2Instantiate: the model could not be built: {}",
-                    e.message()
-                ));
-                return ptr::null_mut();
-            }
-            Err(p) => {
-                logger.error(&format!(
-                    "fmi2Instantiate: the model could not be built (panic: {})",
-                    panic_text(p.as_ref())
-                ));
-                return ptr::null_mut();
-            }
-        };
-        logger.debug(&format!(
-            "fmi2Instantiate: instance '{name}' of {}",
-            M::MODEL_IDENTIFIER
-        ));
-        let inst = Instance::new(
-            model,
-            ctx,
-            M::GUID.to_owned(),
-            location,
-            callbacks,
-            logger,
-            variables,
-        );
-        Box::into_raw(Box::new(inst)).cast()
+        new_instance::<M>(early, name, location, resource_dir, Api::Fmi2)
     }));
     result.unwrap_or(ptr::null_mut())
+}
+
+/// The instance behind a checked instantiation (either API): the variable index, the model built
+/// from its start values (a refusal or a panic logged), boxed as the C handle; NULL on failure.
+pub(crate) fn new_instance<M: Model>(
+    logger: Logger,
+    name: &str,
+    location: Option<String>,
+    resource_dir: Option<std::path::PathBuf>,
+    api: Api,
+) -> *mut std::ffi::c_void {
+    let f = Function::Instantiate.name_in(api);
+    let variables = match VariableIndex::new(M::VARIABLES) {
+        Ok(v) => v,
+        Err((a, b)) => {
+            logger.error(&format!(
+                "{f}: the model's variable table gives '{}' and '{}' the same {} value \
+                 reference {}; no instance created",
+                a.name,
+                b.name,
+                api.type_name(a.ty),
+                a.vr
+            ));
+            return ptr::null_mut();
+        }
+    };
+    let ctx = InstanceContext {
+        instance_name: name.to_owned(),
+        resource_dir,
+    };
+    let model = match catch_unwind(AssertUnwindSafe(|| M::instantiate(&ctx, &logger))) {
+        Ok(Ok(m)) => m,
+        Ok(Err(e)) => {
+            logger.error(&format!(
+                "{f}: the model could not be built: {}",
+                e.message()
+            ));
+            return ptr::null_mut();
+        }
+        Err(p) => {
+            logger.error(&format!(
+                "{f}: the model could not be built (panic: {})",
+                panic_text(p.as_ref())
+            ));
+            return ptr::null_mut();
+        }
+    };
+    logger.debug(&format!(
+        "{f}: instance '{name}' of {}",
+        M::MODEL_IDENTIFIER
+    ));
+    let inst = Instance::new(
+        model,
+        ctx,
+        M::GUID.to_owned(),
+        location,
+        api,
+        logger,
+        variables,
+    );
+    Box::into_raw(Box::new(inst)).cast()
 }
 
 /// `fmi2FreeInstance`: drops the instance (NULL is ignored); a panic in the model's drop is caught.

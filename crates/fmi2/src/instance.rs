@@ -5,18 +5,10 @@
 use crate::logging::{LogCategory, Logger};
 use crate::model::{InstanceContext, Model, ModelError, StepOutcome};
 use crate::snapshot::{self, LayerState};
-use crate::state::{Function, State};
-use crate::types::{fmi2CallbackFunctions, fmi2Status};
+use crate::state::{Api, Function, State};
+use crate::types::fmi2Status;
 use crate::variables::{Causality, Initial, VarType, Variability, Variable, VariableIndex};
 use std::ffi::CString;
-
-/// The master's callback struct, copied at fmi2Instantiate.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Callbacks(#[allow(dead_code)] pub(crate) fmi2CallbackFunctions);
-
-// SAFETY: the layer only passes the environment pointer back to the master's own callbacks; FMI
-// allows an instance to be driven from any thread, one thread at a time.
-unsafe impl Send for Callbacks {}
 
 /// An FMU instance; `fmi2Component` is a `Box<Instance<M>>`.
 pub struct Instance<M: Model> {
@@ -31,9 +23,9 @@ pub struct Instance<M: Model> {
     pub(crate) ctx: InstanceContext,
     pub(crate) guid: String,
     pub(crate) resource_location: Option<String>,
-    #[allow(dead_code)]
-    pub(crate) callbacks: Callbacks,
     pub(crate) logger: Logger,
+    /// The C API the instance was made through (names in log messages, FMI 3.0's `time`).
+    pub(crate) api: Api,
     pub(crate) variables: VariableIndex,
     /// Backing store of the pointers fmi2GetString returns: valid until the next call.
     pub(crate) strings: Vec<CString>,
@@ -53,7 +45,7 @@ impl<M: Model> Instance<M> {
         ctx: InstanceContext,
         guid: String,
         resource_location: Option<String>,
-        callbacks: fmi2CallbackFunctions,
+        api: Api,
         logger: Logger,
         variables: VariableIndex,
     ) -> Self {
@@ -67,7 +59,7 @@ impl<M: Model> Instance<M> {
             ctx,
             guid,
             resource_location,
-            callbacks: Callbacks(callbacks),
+            api,
             logger,
             variables,
             strings: Vec::new(),
@@ -106,8 +98,13 @@ impl<M: Model> Instance<M> {
 
     /// Log `message` for `f` as an error and return fmi2Error; the state is unchanged: the layer
     /// refused before touching the model.
+    /// The function's C name in the API this instance was made through.
+    pub(crate) fn fname(&self, f: Function) -> &'static str {
+        f.name_in(self.api)
+    }
+
     pub(crate) fn refuse(&self, f: Function, message: &str) -> fmi2Status {
-        self.logger.error(&format!("{}: {message}", f.name()));
+        self.logger.error(&format!("{}: {message}", self.fname(f)));
         fmi2Status::Error
     }
 
@@ -115,18 +112,18 @@ impl<M: Model> Instance<M> {
     pub(crate) fn model_error(&mut self, f: Function, e: ModelError) -> fmi2Status {
         match e {
             ModelError::Warning(m) => {
-                self.logger.warning(&format!("{}: {m}", f.name()));
+                self.logger.warning(&format!("{}: {m}", self.fname(f)));
                 fmi2Status::Warning
             }
             ModelError::Discard(m) => {
-                self.logger.warning(&format!("{}: {m}", f.name()));
+                self.logger.warning(&format!("{}: {m}", self.fname(f)));
                 fmi2Status::Discard
             }
             ModelError::Error(m) => {
                 self.state = State::Error;
                 self.logger.error(&format!(
                     "{}: {m} (the instance is now in the Error state)",
-                    f.name()
+                    self.fname(f)
                 ));
                 fmi2Status::Error
             }
@@ -258,8 +255,9 @@ impl<M: Model> Instance<M> {
         self.state = State::Fatal;
         self.logger.error(&format!(
             "{}: the model could not be rebuilt ({reason}); the instance is in the Fatal state, \
-             only fmi2FreeInstance is allowed",
-            f.name()
+             only {} is allowed",
+            self.fname(f),
+            self.fname(Function::FreeInstance)
         ));
         fmi2Status::Fatal
     }
@@ -270,7 +268,7 @@ impl<M: Model> Instance<M> {
             let others: Vec<String> = M::VARIABLES
                 .iter()
                 .filter(|v| v.vr == vr)
-                .map(|v| format!("'{}' is {:?}", v.name, v.ty))
+                .map(|v| format!("'{}' is {}", v.name, self.api.type_name(v.ty)))
                 .collect();
             let hint = if others.is_empty() {
                 String::new()
@@ -279,14 +277,26 @@ impl<M: Model> Instance<M> {
             };
             self.refuse(
                 f,
-                &format!("no {ty:?} variable has value reference {vr}{hint}"),
+                &format!(
+                    "no {} variable has value reference {vr}{hint}",
+                    self.api.type_name(ty)
+                ),
             )
         })
     }
 
     /// Check every value reference before touching the model, so that a refusal changes nothing.
+    /// FMI 3.0's independent variable `time`, which the layer (not the model) answers: the
+    /// checks let it through, and fmi3GetFloat64's getter returns the instance's time for it.
+    fn is_time(&self, ty: VarType, vr: u32) -> bool {
+        self.api == Api::Fmi3 && ty == VarType::Real && vr == crate::fmi3::TIME_VALUE_REFERENCE
+    }
+
     fn check_reads(&self, f: Function, ty: VarType, vrs: &[u32]) -> Result<(), fmi2Status> {
         for &vr in vrs {
+            if self.is_time(ty, vr) {
+                continue;
+            }
             self.lookup(f, ty, vr)?;
         }
         Ok(())
@@ -294,6 +304,12 @@ impl<M: Model> Instance<M> {
 
     fn check_writes(&self, f: Function, ty: VarType, vrs: &[u32]) -> Result<(), fmi2Status> {
         for &vr in vrs {
+            if self.is_time(ty, vr) {
+                return Err(self.refuse(
+                    f,
+                    &format!("'time' (value reference {vr}) is the independent variable: it is never set"),
+                ));
+            }
             let var = self.lookup(f, ty, vr)?;
             if let Err(why) = check_write(var, self.state) {
                 return Err(self.refuse(
@@ -438,7 +454,7 @@ impl<M: Model> Instance<M> {
                 self.state = State::StepFailed;
                 self.logger.warning(&format!(
                     "{}: step from {t} by {h} stopped at {last_successful_time}: {reason}{}",
-                    f.name(),
+                    self.fname(f),
                     if terminate {
                         " (the model asks to terminate)"
                     } else {

@@ -112,6 +112,7 @@
 //! binary with dlopen and checks that exactly the 34 functions are exported.
 
 pub mod ffi;
+pub mod fmi3;
 pub mod instance;
 pub mod logging;
 pub mod model;

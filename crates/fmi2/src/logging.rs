@@ -8,6 +8,7 @@
 //! debug messages according to the categories argument shall be output", so a master that lists
 //! only `logStatusWarning` silences the errors); with `off` and a list, the listed ones go off.
 
+use crate::fmi3::types::fmi3LogMessageCallback;
 use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
 use std::cell::RefCell;
 use std::ffi::{c_void, CStr, CString};
@@ -90,6 +91,14 @@ impl Default for Environment {
     }
 }
 
+/// The master's logging callback: FMI 2.0's is C-variadic and takes the instance name, FMI 3.0's
+/// takes the finished message (its `instanceEnvironment` identifies the instance).
+#[derive(Debug, Clone, Copy)]
+enum Sink {
+    Fmi2(fmi2CallbackLogger),
+    Fmi3(fmi3LogMessageCallback),
+}
+
 /// Hands messages to the master's logger with the instance name and componentEnvironment.
 ///
 /// `Logger::default()` logs nothing (for unit tests of models outside an FMU).
@@ -98,7 +107,7 @@ impl Default for Environment {
 /// every call in particular) allocates nothing once the buffer has grown to the longest message.
 #[derive(Debug, Default)]
 pub struct Logger {
-    callback: Option<fmi2CallbackLogger>,
+    callback: Option<Sink>,
     environment: Environment,
     instance_name: CString,
     enabled: [bool; 4],
@@ -115,11 +124,26 @@ impl Logger {
         logging_on: bool,
     ) -> Self {
         Logger {
-            callback,
+            callback: callback.map(Sink::Fmi2),
             environment: Environment(environment),
             instance_name: to_c_string(instance_name),
             enabled: [true, true, logging_on, logging_on],
             buffer: RefCell::new(String::with_capacity(256)),
+        }
+    }
+
+    /// A logger for an FMI 3.0 instance (`logMessage` and `instanceEnvironment` of
+    /// fmi3InstantiateCoSimulation); categories as [`Logger::new`].
+    #[must_use]
+    pub fn new_fmi3(
+        callback: Option<fmi3LogMessageCallback>,
+        environment: *mut c_void,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Logger {
+            callback: callback.map(Sink::Fmi3),
+            ..Logger::new(None, environment, instance_name, logging_on)
         }
     }
 
@@ -176,10 +200,10 @@ impl Logger {
     }
 
     fn emit(&self, category: LogCategory, text: *const std::ffi::c_char) {
-        if let Some(callback) = self.callback {
+        match self.callback {
             // SAFETY: the master gave this callback for this environment; `text` is
             // NUL-terminated and passed through "%s" so that a '%' in it is not a directive.
-            unsafe {
+            Some(Sink::Fmi2(callback)) => unsafe {
                 callback(
                     self.environment.0,
                     self.instance_name.as_ptr(),
@@ -188,7 +212,18 @@ impl Logger {
                     c"%s".as_ptr(),
                     text,
                 );
-            }
+            },
+            // SAFETY: as above; FMI 3.0's logger takes the message itself (fmi3Status has the
+            // same codes as fmi2Status).
+            Some(Sink::Fmi3(callback)) => unsafe {
+                callback(
+                    self.environment.0,
+                    category.status() as i32,
+                    category.c_name().as_ptr(),
+                    text,
+                );
+            },
+            None => {}
         }
     }
     /// Logs under `logStatusError` with status fmi2Error.

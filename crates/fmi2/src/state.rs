@@ -75,6 +75,33 @@ impl State {
     }
 }
 
+/// The C API an instance was created through. Both drive the same [`State`] machine (FMI 3.0's
+/// Step Mode is `StepComplete`, its Step Discarded `StepFailed`); the version names the
+/// functions and types in log messages.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Api {
+    /// `fmi2Instantiate`.
+    Fmi2,
+    /// `fmi3InstantiateCoSimulation`.
+    Fmi3,
+}
+
+impl Api {
+    /// The name of a base type in this API's accessors (`Real` is FMI 3.0's `Float64`).
+    #[must_use]
+    pub fn type_name(self, ty: crate::variables::VarType) -> &'static str {
+        use crate::variables::VarType;
+        match (self, ty) {
+            (Api::Fmi2, VarType::Real) => "Real",
+            (Api::Fmi2, VarType::Integer) => "Integer",
+            (Api::Fmi3, VarType::Real) => "Float64",
+            (Api::Fmi3, VarType::Integer) => "Int32",
+            (_, VarType::Boolean) => "Boolean",
+            (_, VarType::String) => "String",
+        }
+    }
+}
+
 const I: u8 = State::Instantiated.bit();
 const INIT: u8 = State::InitializationMode.bit();
 const SC: u8 = State::StepComplete.bit();
@@ -233,6 +260,47 @@ impl Function {
             Function::GetIntegerStatus => "fmi2GetIntegerStatus",
             Function::GetBooleanStatus => "fmi2GetBooleanStatus",
             Function::GetStringStatus => "fmi2GetStringStatus",
+        }
+    }
+
+    /// The C name in the API an instance was made through: FMI 3.0 folds fmi2SetupExperiment
+    /// into fmi3EnterInitializationMode and renames the typed accessors (`Real` -> `Float64`,
+    /// `Integer` -> `Int32`) and the FMU-state functions. Functions FMI 3.0 does not have
+    /// (the fmi2 status queries, fmi2CancelStep, fmi2GetTypesPlatform) keep their FMI 2.0 names.
+    #[must_use]
+    pub fn name_in(self, api: Api) -> &'static str {
+        if api == Api::Fmi2 {
+            return self.name();
+        }
+        match self {
+            Function::SetDebugLogging => "fmi3SetDebugLogging",
+            Function::GetVersion => "fmi3GetVersion",
+            Function::Instantiate => "fmi3InstantiateCoSimulation",
+            Function::FreeInstance => "fmi3FreeInstance",
+            Function::SetupExperiment | Function::EnterInitializationMode => {
+                "fmi3EnterInitializationMode"
+            }
+            Function::ExitInitializationMode => "fmi3ExitInitializationMode",
+            Function::Terminate => "fmi3Terminate",
+            Function::Reset => "fmi3Reset",
+            Function::GetReal => "fmi3GetFloat64",
+            Function::GetInteger => "fmi3GetInt32",
+            Function::GetBoolean => "fmi3GetBoolean",
+            Function::GetString => "fmi3GetString",
+            Function::SetReal => "fmi3SetFloat64",
+            Function::SetInteger => "fmi3SetInt32",
+            Function::SetBoolean => "fmi3SetBoolean",
+            Function::SetString => "fmi3SetString",
+            Function::GetFmuState => "fmi3GetFMUState",
+            Function::SetFmuState => "fmi3SetFMUState",
+            Function::FreeFmuState => "fmi3FreeFMUState",
+            Function::SerializedFmuStateSize => "fmi3SerializedFMUStateSize",
+            Function::SerializeFmuState => "fmi3SerializeFMUState",
+            Function::DeSerializeFmuState => "fmi3DeserializeFMUState",
+            Function::GetDirectionalDerivative => "fmi3GetDirectionalDerivative",
+            Function::GetRealOutputDerivatives => "fmi3GetOutputDerivatives",
+            Function::DoStep => "fmi3DoStep",
+            other => other.name(),
         }
     }
 

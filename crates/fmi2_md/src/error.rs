@@ -71,11 +71,12 @@ pub enum ValidationError {
     /// Two variables share a name.
     #[error("variable name `{0}` is used twice")]
     DuplicateName(String),
-    /// Two variables of the same type share a value reference (FMI 2.0 allows this only for
-    /// aliases, which the project does not declare).
-    #[error("`{second}` reuses {ty} value reference {vr} of `{first}`")]
+    /// Two variables share a value reference. FMI 2.0 allows that only for aliases of one type,
+    /// which the project does not declare; FMI 3.0 requires value references unique across all
+    /// types, and the same table writes both descriptions.
+    #[error("`{second}` ({ty}) reuses value reference {vr} of `{first}`")]
     DuplicateValueReference {
-        /// The variables' type: `Real`, `Integer`, `Boolean` or `String`.
+        /// The second variable's type: `Real`, `Integer`, `Boolean` or `String`.
         ty: &'static str,
         /// The shared value reference.
         vr: u32,
@@ -83,6 +84,17 @@ pub enum ValidationError {
         first: String,
         /// The variable that reuses it.
         second: String,
+    },
+    /// A variable uses the value reference the FMI 3.0 description gives the independent
+    /// variable `time` ([`crate::TIME_VALUE_REFERENCE`]).
+    #[error(
+        "`{name}` uses value reference {vr}, reserved for FMI 3.0's independent variable `time`"
+    )]
+    ReservedValueReference {
+        /// The variable.
+        name: String,
+        /// Its value reference.
+        vr: u32,
     },
     /// Two names give the same generated Rust constant ([`crate::naming::const_ident`]:
     /// `a.bC` and `a_b.c` both give `A_B_C`).

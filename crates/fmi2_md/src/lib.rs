@@ -4,7 +4,8 @@
 //! reviewed TOML table, `modelDescription/<modelIdentifier>.toml`. This crate parses and validates
 //! that table ([`ModelDescription::from_toml_str`]), derives the GUID from a SHA-256 of the file's
 //! bytes ([`guid`]), generates the Rust tables an FMU crate compiles in ([`codegen`], used from
-//! `build.rs` through [`build`]) and writes `modelDescription.xml` ([`xml`], used by the packer).
+//! `build.rs` through [`build`]) and writes `modelDescription.xml` for FMI 2.0 ([`xml`]) and FMI 3.0 ([`xml3`]), used by the
+//! packer.
 //! `ModelStructure` and the GUID are derived, never written by hand, so they cannot drift from the
 //! variables.
 
@@ -19,6 +20,11 @@ pub mod naming;
 mod schema;
 mod validate;
 pub mod xml;
+pub mod xml3;
+
+/// Value reference of FMI 3.0's independent variable `time` (every FMI 3.0 model description
+/// declares exactly one); no variable of a table may use it.
+pub const TIME_VALUE_REFERENCE: u32 = 0;
 
 pub use error::{MdError, ValidationError};
 pub use model::{

@@ -339,14 +339,21 @@ fn check_range(
 
 fn check_uniqueness(vars: &[ScalarVariable], errors: &mut Vec<E>) {
     let mut names = HashSet::new();
-    let mut vrs: HashMap<(VarType, u32), &str> = HashMap::new();
+    // Unique across base types, as FMI 3.0 requires (the same table writes both versions).
+    let mut vrs: HashMap<u32, &str> = HashMap::new();
     let mut idents: HashMap<String, &str> = HashMap::new();
     for v in vars {
         if !names.insert(v.name.as_str()) {
             errors.push(E::DuplicateName(v.name.clone()));
             continue;
         }
-        if let Some(first) = vrs.insert((v.ty, v.vr), &v.name) {
+        if v.vr == crate::TIME_VALUE_REFERENCE {
+            errors.push(E::ReservedValueReference {
+                name: v.name.clone(),
+                vr: v.vr,
+            });
+        }
+        if let Some(first) = vrs.insert(v.vr, &v.name) {
             errors.push(E::DuplicateValueReference {
                 ty: v.ty.as_str(),
                 vr: v.vr,

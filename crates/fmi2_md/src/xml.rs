@@ -7,28 +7,38 @@ use crate::model::{ModelDescription, ScalarVariable, Value};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 
-struct Xml {
-    w: Writer<Vec<u8>>,
+pub(crate) struct Xml {
+    pub(crate) w: Writer<Vec<u8>>,
 }
 
 impl Xml {
-    fn event(&mut self, e: Event<'_>) -> Result<(), MdError> {
+    pub(crate) fn new() -> Self {
+        Xml {
+            w: Writer::new_with_indent(Vec::new(), b' ', 2),
+        }
+    }
+    pub(crate) fn finish(self) -> Result<String, MdError> {
+        let mut bytes = self.w.into_inner();
+        bytes.push(b'\n');
+        String::from_utf8(bytes).map_err(|e| MdError::Xml(e.to_string()))
+    }
+    pub(crate) fn event(&mut self, e: Event<'_>) -> Result<(), MdError> {
         self.w
             .write_event(e)
             .map_err(|e| MdError::Xml(e.to_string()))
     }
-    fn start(&mut self, e: BytesStart<'_>) -> Result<(), MdError> {
+    pub(crate) fn start(&mut self, e: BytesStart<'_>) -> Result<(), MdError> {
         self.event(Event::Start(e))
     }
-    fn empty(&mut self, e: BytesStart<'_>) -> Result<(), MdError> {
+    pub(crate) fn empty(&mut self, e: BytesStart<'_>) -> Result<(), MdError> {
         self.event(Event::Empty(e))
     }
-    fn end(&mut self, name: &str) -> Result<(), MdError> {
+    pub(crate) fn end(&mut self, name: &str) -> Result<(), MdError> {
         self.event(Event::End(BytesEnd::new(name)))
     }
 }
 
-fn flag(b: bool) -> &'static str {
+pub(crate) fn flag(b: bool) -> &'static str {
     if b {
         "true"
     } else {
@@ -41,28 +51,14 @@ fn flag(b: bool) -> &'static str {
 /// # Errors
 /// [`MdError::Xml`] if the writer fails (it writes to memory, so only on a writer bug).
 pub fn model_description_xml(md: &ModelDescription) -> Result<String, MdError> {
-    let mut x = Xml {
-        w: Writer::new_with_indent(Vec::new(), b' ', 2),
-    };
+    let mut x = Xml::new();
     x.event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let m = &md.model;
     let mut root = BytesStart::new("fmiModelDescription");
     root.push_attribute(("fmiVersion", "2.0"));
     root.push_attribute(("modelName", m.model_name.as_str()));
     root.push_attribute(("guid", md.guid.as_str()));
-    root.push_attribute(("description", m.description.as_str()));
-    if let Some(a) = &m.author {
-        root.push_attribute(("author", a.as_str()));
-    }
-    if let Some(v) = &m.version {
-        root.push_attribute(("version", v.as_str()));
-    }
-    if let Some(g) = &m.generation_tool {
-        root.push_attribute(("generationTool", g.as_str()));
-    }
-    if let Some(d) = &m.generation_date_and_time {
-        root.push_attribute(("generationDateAndTime", d.as_str()));
-    }
+    info_attributes(&mut root, m);
     root.push_attribute(("variableNamingConvention", "structured"));
     root.push_attribute(("numberOfEventIndicators", "0"));
     x.start(root)?;
@@ -84,6 +80,60 @@ pub fn model_description_xml(md: &ModelDescription) -> Result<String, MdError> {
     cs.push_attribute(("providesDirectionalDerivative", "false"));
     x.empty(cs)?;
 
+    common_sections(&mut x, md)?;
+
+    x.start(BytesStart::new("ModelVariables"))?;
+    for (i, v) in md.variables.iter().enumerate() {
+        scalar_variable(&mut x, i + 1, v)?;
+    }
+    x.end("ModelVariables")?;
+
+    x.start(BytesStart::new("ModelStructure"))?;
+    let outputs: Vec<_> = md.outputs().collect();
+    if !outputs.is_empty() {
+        x.start(BytesStart::new("Outputs"))?;
+        for (index, v) in outputs {
+            unknown(&mut x, md, index, v.dependencies.as_deref())?;
+        }
+        x.end("Outputs")?;
+    }
+    let initial: Vec<_> = md.initial_unknowns().collect();
+    if !initial.is_empty() {
+        x.start(BytesStart::new("InitialUnknowns"))?;
+        for (index, _) in initial {
+            // No dependencies attribute: an initial unknown may depend on every known
+            // (parameters and inputs), which is the truth for outputs computed at initialisation.
+            unknown(&mut x, md, index, None)?;
+        }
+        x.end("InitialUnknowns")?;
+    }
+    x.end("ModelStructure")?;
+    x.end("fmiModelDescription")?;
+
+    x.finish()
+}
+
+/// The root's descriptive attributes, alike in FMI 2.0 and 3.0.
+pub(crate) fn info_attributes(root: &mut BytesStart<'_>, m: &crate::model::ModelInfo) {
+    root.push_attribute(("description", m.description.as_str()));
+    if let Some(a) = &m.author {
+        root.push_attribute(("author", a.as_str()));
+    }
+    if let Some(v) = &m.version {
+        root.push_attribute(("version", v.as_str()));
+    }
+    if let Some(g) = &m.generation_tool {
+        root.push_attribute(("generationTool", g.as_str()));
+    }
+    if let Some(d) = &m.generation_date_and_time {
+        root.push_attribute(("generationDateAndTime", d.as_str()));
+    }
+}
+
+/// `UnitDefinitions`, `LogCategories` and `DefaultExperiment`: written alike by FMI 2.0 and 3.0
+/// (both define a display unit as value_display = factor * value_unit + offset).
+pub(crate) fn common_sections(x: &mut Xml, md: &ModelDescription) -> Result<(), MdError> {
+    let m = &md.model;
     if !md.units.is_empty() {
         x.start(BytesStart::new("UnitDefinitions"))?;
         for u in &md.units {
@@ -151,37 +201,7 @@ pub fn model_description_xml(md: &ModelDescription) -> Result<String, MdError> {
         x.empty(e)?;
     }
 
-    x.start(BytesStart::new("ModelVariables"))?;
-    for (i, v) in md.variables.iter().enumerate() {
-        scalar_variable(&mut x, i + 1, v)?;
-    }
-    x.end("ModelVariables")?;
-
-    x.start(BytesStart::new("ModelStructure"))?;
-    let outputs: Vec<_> = md.outputs().collect();
-    if !outputs.is_empty() {
-        x.start(BytesStart::new("Outputs"))?;
-        for (index, v) in outputs {
-            unknown(&mut x, md, index, v.dependencies.as_deref())?;
-        }
-        x.end("Outputs")?;
-    }
-    let initial: Vec<_> = md.initial_unknowns().collect();
-    if !initial.is_empty() {
-        x.start(BytesStart::new("InitialUnknowns"))?;
-        for (index, _) in initial {
-            // No dependencies attribute: an initial unknown may depend on every known
-            // (parameters and inputs), which is the truth for outputs computed at initialisation.
-            unknown(&mut x, md, index, None)?;
-        }
-        x.end("InitialUnknowns")?;
-    }
-    x.end("ModelStructure")?;
-    x.end("fmiModelDescription")?;
-
-    let mut bytes = x.w.into_inner();
-    bytes.push(b'\n');
-    String::from_utf8(bytes).map_err(|e| MdError::Xml(e.to_string()))
+    Ok(())
 }
 
 fn scalar_variable(x: &mut Xml, index: usize, v: &ScalarVariable) -> Result<(), MdError> {

@@ -75,12 +75,13 @@ fn the_minimal_table_is_valid() {
 }
 
 #[test]
-fn duplicate_value_reference_per_type() {
+fn duplicate_value_reference_across_types() {
     let dup = OUTPUT.replace("vr = 2", "vr = 1");
     assert!(errors(&with(&[PARAM, &dup]))
         .iter()
         .any(|e| matches!(e, E::DuplicateValueReference { vr: 1, .. })));
-    // The same number on another base type is legal.
+    // The same number on another base type is refused too: FMI 3.0 needs value references
+    // unique across types, and the table writes both versions.
     let int = r#"
 [[variables]]
 name = "n"
@@ -91,7 +92,23 @@ variability = "fixed"
 start = 3
 description = "a count"
 "#;
-    parse(&with(&[PARAM, int])).unwrap();
+    assert!(errors(&with(&[PARAM, int])).iter().any(|e| matches!(
+        e,
+        E::DuplicateValueReference {
+            vr: 1,
+            ty: "Integer",
+            ..
+        }
+    )));
+    parse(&with(&[PARAM, &int.replace("vr = 1", "vr = 7")])).unwrap();
+}
+
+#[test]
+fn value_reference_zero_is_reserved_for_time() {
+    let zero = OUTPUT.replace("vr = 2", "vr = 0");
+    assert!(errors(&with(&[PARAM, &zero]))
+        .iter()
+        .any(|e| matches!(e, E::ReservedValueReference { vr: 0, .. })));
 }
 
 #[test]
