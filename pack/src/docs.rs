@@ -39,7 +39,11 @@ fn show(v: Option<&Value>) -> String {
 ///
 /// # Errors
 /// [`PackError::Xml`] on a writer failure.
-pub fn index_html(md: &ModelDescription, fragment: Option<&str>) -> Result<String, PackError> {
+pub fn index_html(
+    md: &ModelDescription,
+    fragment: Option<&str>,
+    version: crate::fmu::FmiVersion,
+) -> Result<String, PackError> {
     let mut h = Html {
         w: Writer::new_with_indent(Vec::new(), b' ', 1),
     };
@@ -65,7 +69,11 @@ pub fn index_html(md: &ModelDescription, fragment: Option<&str>) -> Result<Strin
     let mut facts = vec![
         format!("modelIdentifier: {}", md.model.model_identifier),
         format!("GUID: {}", md.guid),
-        "FMI 2.0 Co-Simulation, binaries/linux64".to_owned(),
+        format!(
+            "FMI {} Co-Simulation, binaries/{}",
+            version.number(),
+            version.platform()
+        ),
     ];
     if let Some(v) = &md.model.version {
         facts.push(format!("version: {v}"));

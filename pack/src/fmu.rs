@@ -39,16 +39,71 @@ pub struct FmuSummary {
 }
 
 /// Zip paths, FMI 2.0 layout: the binary without cargo's `lib` prefix.
+/// The FMI version of an archive. One binary serves both (it exports the fmi2 and the fmi3
+/// functions); the versions differ in the model description and the binary's folder.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FmiVersion {
+    /// FMI 2.0: `dist/<id>.fmu`, `binaries/linux64/`.
+    V2,
+    /// FMI 3.0: `dist/fmi3/<id>.fmu`, `binaries/x86_64-linux/`.
+    V3,
+}
+
+impl FmiVersion {
+    /// Both versions, in the order the packer writes them.
+    pub const ALL: [FmiVersion; 2] = [FmiVersion::V2, FmiVersion::V3];
+
+    /// The platform folder under `binaries/` (FMI 2.0 section 2.4, FMI 3.0 section 2.5.1).
+    #[must_use]
+    pub fn platform(self) -> &'static str {
+        match self {
+            FmiVersion::V2 => "linux64",
+            FmiVersion::V3 => "x86_64-linux",
+        }
+    }
+
+    /// The archive's folder below the dist folder: FMI 3.0 FMUs go to `fmi3/` under the same
+    /// file names.
+    #[must_use]
+    pub fn subfolder(self) -> &'static str {
+        match self {
+            FmiVersion::V2 => "",
+            FmiVersion::V3 => "fmi3",
+        }
+    }
+
+    /// `"2.0"` or `"3.0"`.
+    #[must_use]
+    pub fn number(self) -> &'static str {
+        match self {
+            FmiVersion::V2 => "2.0",
+            FmiVersion::V3 => "3.0",
+        }
+    }
+
+    fn model_description_xml(self, md: &ModelDescription) -> Result<String, fmi2_md::MdError> {
+        match self {
+            FmiVersion::V2 => fmi2_md::xml::model_description_xml(md),
+            FmiVersion::V3 => fmi2_md::xml3::model_description_xml(md),
+        }
+    }
+}
+
+/// The binary's path inside an archive of `version`.
 #[must_use]
-pub fn binary_entry(model_identifier: &str) -> String {
-    format!("binaries/linux64/{model_identifier}.so")
+pub fn binary_entry(model_identifier: &str, version: FmiVersion) -> String {
+    format!("binaries/{}/{model_identifier}.so", version.platform())
 }
 
 /// Writes `<dist>/<modelIdentifier>.fmu`.
 ///
 /// # Errors
 /// A missing binary, unreadable inputs, or a write failure.
-pub fn write_fmu(src: &FmuSources, dist: &Path) -> Result<FmuSummary, PackError> {
+pub fn write_fmu(
+    src: &FmuSources,
+    dist: &Path,
+    version: FmiVersion,
+) -> Result<FmuSummary, PackError> {
     let id = &src.md.model.model_identifier;
     let binary = std::fs::read(&src.binary).map_err(|_| PackError::MissingBinary {
         crate_name: src.md.model.crate_name.clone(),
@@ -64,13 +119,13 @@ pub fn write_fmu(src: &FmuSources, dist: &Path) -> Result<FmuSummary, PackError>
             id: id.clone(),
         });
     }
-    let path = dist.join(format!("{id}.fmu"));
+    let path = dist.join(version.subfolder()).join(format!("{id}.fmu"));
     let mut zip = Archive::create(&path)?;
     zip.add(
         "modelDescription.xml",
-        fmi2_md::xml::model_description_xml(&src.md)?.as_bytes(),
+        version.model_description_xml(&src.md)?.as_bytes(),
     )?;
-    zip.add_executable(&binary_entry(id), &binary)?;
+    zip.add_executable(&binary_entry(id, version), &binary)?;
 
     let mut resources = 0;
     let res_dir = src.crate_dir.join("resources");
@@ -95,7 +150,7 @@ pub fn write_fmu(src: &FmuSources, dist: &Path) -> Result<FmuSummary, PackError>
     };
     zip.add(
         "documentation/index.html",
-        docs::index_html(&src.md, fragment.as_deref())?.as_bytes(),
+        docs::index_html(&src.md, fragment.as_deref(), version)?.as_bytes(),
     )?;
     for (name, text) in LICENSES {
         zip.add(&format!("documentation/licenses/{name}"), text.as_bytes())?;

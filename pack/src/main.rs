@@ -4,7 +4,7 @@
 use clap::Parser;
 use fmi2_md::ModelDescription;
 use pack::cargo::{build_release, cdylib_path, workspace};
-use pack::fmu::{write_fmu, FmuSources};
+use pack::fmu::{write_fmu, FmiVersion, FmuSources};
 use pack::stamp::Stamp;
 use pack::system::load_system;
 use pack::PackError;
@@ -69,23 +69,24 @@ fn run(args: &Args) -> Result<(), PackError> {
         if !args.skip_build {
             build_release(&ws, crate_name)?;
         }
-        let summary = write_fmu(
-            &FmuSources {
-                md: md.clone(),
-                binary: cdylib_path(&ws.target_dir, crate_name),
-                crate_dir: ws.package_dir(crate_name)?.to_owned(),
-                cache_dir: ws.target_dir.join("pack-cache"),
-            },
-            &dist,
-        )?;
-        println!(
-            "{}: {} variables, {} resource file(s), GUID {}, {} bytes",
-            summary.path.display(),
-            summary.variables,
-            summary.resources,
-            md.guid,
-            summary.bytes
-        );
+        let sources = FmuSources {
+            md: md.clone(),
+            binary: cdylib_path(&ws.target_dir, crate_name),
+            crate_dir: ws.package_dir(crate_name)?.to_owned(),
+            cache_dir: ws.target_dir.join("pack-cache"),
+        };
+        for version in FmiVersion::ALL {
+            let summary = write_fmu(&sources, &dist, version)?;
+            println!(
+                "{}: FMI {}, {} variables, {} resource file(s), GUID {}, {} bytes",
+                summary.path.display(),
+                version.number(),
+                summary.variables,
+                summary.resources,
+                md.guid,
+                summary.bytes
+            );
+        }
     }
     for sys in systems.iter().filter(|s| selected(&s.name)) {
         let summary = pack::ssp::write_ssp(sys, &dist, &dist)?;

@@ -1,7 +1,7 @@
 //! Pack a fixture FMU and system, then inspect the archives as a master would.
 
 use fmi2_md::{ModelDescription, Value};
-use pack::fmu::{write_fmu, FmuSources};
+use pack::fmu::{write_fmu, FmiVersion, FmuSources};
 use pack::ssp::write_ssp;
 use pack::system::parse_system;
 use pack::PackError;
@@ -48,6 +48,10 @@ fn fake_so() -> Vec<u8> {
 }
 
 fn pack_demo(dir: &Path) -> PathBuf {
+    pack_demo_as(dir, FmiVersion::V2)
+}
+
+fn pack_demo_as(dir: &Path, version: FmiVersion) -> PathBuf {
     let binary = dir.join("libdemo.so");
     std::fs::write(&binary, fake_so()).unwrap();
     let src = FmuSources {
@@ -56,7 +60,7 @@ fn pack_demo(dir: &Path) -> PathBuf {
         crate_dir: fixtures().join("fmus/demo"),
         cache_dir: std::env::temp_dir().join("spanmorph-pack-fixture-cache"),
     };
-    write_fmu(&src, &dir.join("dist")).unwrap().path
+    write_fmu(&src, &dir.join("dist"), version).unwrap().path
 }
 
 fn entries(path: &Path) -> (BTreeSet<String>, zip::ZipArchive<std::fs::File>) {
@@ -136,6 +140,48 @@ fn fmu_layout_and_contents() {
 }
 
 #[test]
+fn fmi3_archive_beside_the_fmi2_one() {
+    let dir = scratch("fmu3");
+    let path = pack_demo_as(&dir, FmiVersion::V3);
+    assert_eq!(path, dir.join("dist/fmi3/Demo.fmu"));
+    let (names, mut z) = entries(&path);
+    assert!(names.contains("binaries/x86_64-linux/Demo.so"), "{names:?}");
+    assert!(!names.iter().any(|n| n.starts_with("binaries/linux64")));
+    assert_eq!(read(&mut z, "binaries/x86_64-linux/Demo.so"), fake_so());
+    let xml = String::from_utf8(read(&mut z, "modelDescription.xml")).unwrap();
+    let doc = roxmltree::Document::parse(&xml).unwrap();
+    let root = doc.root_element();
+    let md = demo();
+    assert_eq!(root.attribute("fmiVersion"), Some("3.0"));
+    assert_eq!(root.attribute("instantiationToken"), Some(md.guid.as_str()));
+    // FMI 3.0 (section 2.4.7): exactly one independent variable.
+    let independent: Vec<_> = doc
+        .descendants()
+        .filter(|n| n.attribute("causality") == Some("independent"))
+        .collect();
+    assert_eq!(independent.len(), 1);
+    assert_eq!(independent[0].attribute("name"), Some("time"));
+    assert_eq!(independent[0].attribute("valueReference"), Some("0"));
+    // ModelStructure by value reference: y (vr 4) depends directly on u (vr 3).
+    let y = md.variable("y").unwrap();
+    let u = md.variable("u").unwrap();
+    let out = doc
+        .descendants()
+        .find(|n| n.has_tag_name("Output"))
+        .unwrap();
+    assert_eq!(
+        out.attribute("valueReference"),
+        Some(y.vr.to_string().as_str())
+    );
+    assert_eq!(
+        out.attribute("dependencies"),
+        Some(u.vr.to_string().as_str())
+    );
+    let html = String::from_utf8(read(&mut z, "documentation/index.html")).unwrap();
+    assert!(html.contains("FMI 3.0 Co-Simulation, binaries/x86_64-linux"));
+}
+
+#[test]
 fn packing_is_reproducible() {
     let (da, db) = (scratch("rep-a"), scratch("rep-b"));
     let a = std::fs::read(pack_demo(&da)).unwrap();
@@ -152,7 +198,7 @@ fn missing_binary_is_a_clear_error() {
         crate_dir: fixtures().join("fmus/demo"),
         cache_dir: std::env::temp_dir().join("spanmorph-pack-fixture-cache"),
     };
-    let e = write_fmu(&src, &dir).unwrap_err();
+    let e = write_fmu(&src, &dir, FmiVersion::V2).unwrap_err();
     assert!(matches!(e, PackError::MissingBinary { .. }));
     assert!(e.to_string().contains("libnothing.so"));
 }
@@ -173,7 +219,7 @@ fn a_binary_without_the_tables_guid_is_refused() {
         cache_dir: std::env::temp_dir().join("spanmorph-pack-fixture-cache"),
     };
     assert!(matches!(
-        write_fmu(&src, &dir),
+        write_fmu(&src, &dir, FmiVersion::V2),
         Err(PackError::StaleBinary { .. })
     ));
 }
