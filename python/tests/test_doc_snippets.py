@@ -59,4 +59,7 @@ def test_docs_fmi_lists_every_packed_file() -> None:
         pytest.skip("dist/ not packed: run `cargo run --release --bin pack`")
     text = (ROOT / "docs" / "fmi.md").read_text()
     listed = re.findall(r"^\| `dist/([^`]+)` \|", text, re.M)
-    assert sorted(listed) == sorted(packed)
+    # The FMI 3.0 twins are one row: `dist/fmi3/<same name>.fmu`.
+    assert sorted(x for x in listed if not x.startswith("fmi3/")) == sorted(packed)
+    if any((DIST_DIR / "fmi3").glob("*.fmu")):
+        assert "fmi3/<same name>.fmu" in listed
