@@ -362,51 +362,81 @@ macro_rules! arrays_or_refuse {
     }};
 }
 
-/// `fmi2GetReal` of `nvr` values; unknown value references or ones of another type are refused with
-/// fmi2Error before the model is asked.
-pub unsafe fn get_real<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    let f = Function::GetReal;
-    with_instance::<M>(c, f, |inst| {
-        let (vrs, out) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_out);
-        inst.get_values(f, VarType::Real, vrs, out, |m, r| m.get_real(r))
-    })
+/// One typed get and one typed set, each checking its arrays and forwarding to the instance
+/// with the model's accessor (and the C representation's conversion, for Booleans).
+macro_rules! typed_access {
+    (
+        $(#[$get_doc:meta])* $get:ident, $get_f:ident,
+        $(#[$set_doc:meta])* $set:ident, $set_f:ident,
+        $ty:ident, $c:ty,
+        get: |$m:ident, $r:ident| $read:expr,
+        set: |$mm:ident, $rr:ident, $v:ident, $log:ident| $write:expr $(,)?
+    ) => {
+        $(#[$get_doc])*
+        pub unsafe fn $get<M: Model>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *mut $c,
+        ) -> fmi2Status {
+            let f = Function::$get_f;
+            with_instance::<M>(c, f, |inst| {
+                let (vrs, out) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_out);
+                inst.get_values(f, VarType::$ty, vrs, out, |$m: &M, $r| $read)
+            })
+        }
+
+        $(#[$set_doc])*
+        pub unsafe fn $set<M: Model>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *const $c,
+        ) -> fmi2Status {
+            let f = Function::$set_f;
+            with_instance::<M>(c, f, |inst| {
+                let (vrs, values) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_in);
+                inst.set_values(f, VarType::$ty, vrs, values, |$mm: &mut M, $rr, $v, $log| {
+                    $write
+                })
+            })
+        }
+    };
 }
 
-/// `fmi2GetInteger` of `nvr` values.
-pub unsafe fn get_integer<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
-    let f = Function::GetInteger;
-    with_instance::<M>(c, f, |inst| {
-        let (vrs, out) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_out);
-        inst.get_values(f, VarType::Integer, vrs, out, |m, r| m.get_integer(r))
-    })
-}
+typed_access!(
+    /// `fmi2GetReal` of `nvr` values; unknown value references or ones of another type are
+    /// refused with fmi2Error before the model is asked.
+    get_real, GetReal,
+    /// `fmi2SetReal` of `nvr` values; writes the standard forbids in the current state (an
+    /// output, a calculated parameter, a fixed parameter after initialisation) are refused with
+    /// fmi2Error, values the model refuses keep the old value.
+    set_real, SetReal,
+    Real, fmi2Real,
+    get: |m, r| m.get_real(r),
+    set: |m, r, v, log| m.set_real(r, v, log),
+);
 
-/// `fmi2GetBoolean` of `nvr` values (written as `FMI2_TRUE` / `FMI2_FALSE`).
-pub unsafe fn get_boolean<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    let f = Function::GetBoolean;
-    with_instance::<M>(c, f, |inst| {
-        let (vrs, out) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_out);
-        inst.get_values(f, VarType::Boolean, vrs, out, |m, r| {
-            m.get_boolean(r)
-                .map(|b| if b { FMI2_TRUE } else { FMI2_FALSE })
-        })
-    })
-}
+typed_access!(
+    /// `fmi2GetInteger` of `nvr` values.
+    get_integer, GetInteger,
+    /// `fmi2SetInteger` of `nvr` values (rules as [`set_real`]).
+    set_integer, SetInteger,
+    Integer, fmi2Integer,
+    get: |m, r| m.get_integer(r),
+    set: |m, r, v, log| m.set_integer(r, v, log),
+);
+
+typed_access!(
+    /// `fmi2GetBoolean` of `nvr` values (written as `FMI2_TRUE` / `FMI2_FALSE`).
+    get_boolean, GetBoolean,
+    /// `fmi2SetBoolean` of `nvr` values (any non-zero value is true, C truthiness, not only
+    /// fmi2True).
+    set_boolean, SetBoolean,
+    Boolean, fmi2Boolean,
+    get: |m, r| m.get_boolean(r).map(|b| if b { FMI2_TRUE } else { FMI2_FALSE }),
+    set: |m, r, v, log| m.set_boolean(r, v != 0, log),
+);
 
 /// `fmi2GetString` of `nvr` values; the strings are owned by the instance and stay valid until its
 /// next fmi2GetString or fmi2FreeInstance.
@@ -420,57 +450,6 @@ pub unsafe fn get_string<M: Model>(
     with_instance::<M>(c, f, |inst| {
         let (vrs, out) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_out);
         inst.get_strings(vrs, out)
-    })
-}
-
-/// `fmi2SetReal` of `nvr` values; writes the standard forbids in the current state (an output, a
-/// calculated parameter, a fixed parameter after initialisation) are refused with fmi2Error, values
-/// the model refuses keep the old value.
-pub unsafe fn set_real<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Real,
-) -> fmi2Status {
-    let f = Function::SetReal;
-    with_instance::<M>(c, f, |inst| {
-        let (vrs, values) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_in);
-        inst.set_values(f, VarType::Real, vrs, values, |m, r, v, log| {
-            m.set_real(r, v, log)
-        })
-    })
-}
-
-/// `fmi2SetInteger` of `nvr` values (rules as [`set_real`]).
-pub unsafe fn set_integer<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Integer,
-) -> fmi2Status {
-    let f = Function::SetInteger;
-    with_instance::<M>(c, f, |inst| {
-        let (vrs, values) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_in);
-        inst.set_values(f, VarType::Integer, vrs, values, |m, r, v, log| {
-            m.set_integer(r, v, log)
-        })
-    })
-}
-
-/// `fmi2SetBoolean` of `nvr` values (any non-zero value is true).
-pub unsafe fn set_boolean<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Boolean,
-) -> fmi2Status {
-    let f = Function::SetBoolean;
-    with_instance::<M>(c, f, |inst| {
-        let (vrs, values) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_in);
-        // Any non-zero value is true (C truthiness), not only fmi2True.
-        inst.set_values(f, VarType::Boolean, vrs, values, |m, r, v, log| {
-            m.set_boolean(r, v != 0, log)
-        })
     })
 }
 

@@ -1,5 +1,6 @@
 //! The 75 FMI 3.0 C symbols of an FMU, each a one-line forward to [`crate::fmi3::ffi`];
-//! invoked by `export_fmu!` beside the FMI 2.0 ones.
+//! invoked by `export_fmu!` beside the FMI 2.0 ones. The symbols of one shape (the typed
+//! accessors, the refused functions) are written by one arm of [`__fmi3_symbols`] each.
 
 /// Define the 75 FMI 3.0 functions (`fmi3Functions.h`) of a cdylib for the model type `$model`.
 /// Called by [`export_fmu!`](crate::export_fmu); not for use on its own.
@@ -14,6 +15,7 @@ macro_rules! export_fmu3 {
                 fmi3InstanceEnvironment, fmi3Int32, fmi3IntermediateUpdateCallback,
                 fmi3LogMessageCallback, fmi3Status, fmi3String, fmi3ValueReference,
             };
+            use ::std::ffi::{c_int, c_void};
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetVersion() -> *const ::std::ffi::c_char {
@@ -139,482 +141,12 @@ macro_rules! export_fmu3 {
                 unsafe { ffi3::exit_initialization_mode::<$model>(instance) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3EnterEventMode",
-                        "this FMU has no event mode (hasEventMode false)",
-                    )
-                }
-            }
-            #[no_mangle]
             pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
                 unsafe { ffi3::terminate::<$model>(instance) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
                 unsafe { ffi3::reset::<$model>(instance) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetFloat32(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3GetFloat32",
-                        "Float32",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetFloat64(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                values: *mut fmi3Float64,
-                n_values: usize,
-            ) -> fmi3Status {
-                unsafe { ffi3::get_float64::<$model>(instance, vrs, nvr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt8(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(instance, "fmi3GetInt8", "Int8", vrs, nvr)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt8(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3GetUInt8",
-                        "UInt8",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt16(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3GetInt16",
-                        "Int16",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt16(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3GetUInt16",
-                        "UInt16",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt32(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                values: *mut fmi3Int32,
-                n_values: usize,
-            ) -> fmi3Status {
-                unsafe { ffi3::get_int32::<$model>(instance, vrs, nvr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt32(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3GetUInt32",
-                        "UInt32",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt64(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3GetInt64",
-                        "Int64",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt64(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3GetUInt64",
-                        "UInt64",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetBoolean(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                values: *mut fmi3Boolean,
-                n_values: usize,
-            ) -> fmi3Status {
-                unsafe { ffi3::get_boolean::<$model>(instance, vrs, nvr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetString(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                values: *mut fmi3String,
-                n_values: usize,
-            ) -> fmi3Status {
-                unsafe { ffi3::get_string::<$model>(instance, vrs, nvr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetBinary(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _value_sizes: *mut usize,
-                _values: *mut ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3GetBinary",
-                        "Binary",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetClock(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *mut fmi3Boolean,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3GetClock",
-                        "Clock",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetFloat32(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3SetFloat32",
-                        "Float32",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetFloat64(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                values: *const fmi3Float64,
-                n_values: usize,
-            ) -> fmi3Status {
-                unsafe { ffi3::set_float64::<$model>(instance, vrs, nvr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt8(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(instance, "fmi3SetInt8", "Int8", vrs, nvr)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt8(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3SetUInt8",
-                        "UInt8",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt16(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3SetInt16",
-                        "Int16",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt16(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3SetUInt16",
-                        "UInt16",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt32(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                values: *const fmi3Int32,
-                n_values: usize,
-            ) -> fmi3Status {
-                unsafe { ffi3::set_int32::<$model>(instance, vrs, nvr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt32(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3SetUInt32",
-                        "UInt32",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt64(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3SetInt64",
-                        "Int64",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt64(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3SetUInt64",
-                        "UInt64",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetBoolean(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                values: *const fmi3Boolean,
-                n_values: usize,
-            ) -> fmi3Status {
-                unsafe { ffi3::set_boolean::<$model>(instance, vrs, nvr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetString(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                values: *const fmi3String,
-                n_values: usize,
-            ) -> fmi3Status {
-                unsafe { ffi3::set_string::<$model>(instance, vrs, nvr, values, n_values) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetBinary(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _value_sizes: *const usize,
-                _values: *const ::std::ffi::c_void,
-                _n_values: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3SetBinary",
-                        "Binary",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetClock(
-                instance: fmi3Instance,
-                vrs: *const fmi3ValueReference,
-                nvr: usize,
-                _values: *const fmi3Boolean,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::no_variables_of_type::<$model>(
-                        instance,
-                        "fmi3SetClock",
-                        "Clock",
-                        vrs,
-                        nvr,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
-                instance: fmi3Instance,
-                _vr: fmi3ValueReference,
-                _n: *mut usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3GetNumberOfVariableDependencies",
-                        "variable dependencies are not provided (see ModelStructure)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetVariableDependencies(
-                instance: fmi3Instance,
-                _dependent: fmi3ValueReference,
-                _element_indices_of_dependent: *mut usize,
-                _independents: *mut fmi3ValueReference,
-                _element_indices_of_independents: *mut usize,
-                _dependency_kinds: *mut ::std::ffi::c_int,
-                _n: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3GetVariableDependencies",
-                        "variable dependencies are not provided (see ModelStructure)",
-                    )
-                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFMUState(
@@ -678,349 +210,6 @@ macro_rules! export_fmu3 {
                 unsafe { ffi3::get_directional_derivative::<$model>(instance) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-                instance: fmi3Instance,
-                _unknowns: *const fmi3ValueReference,
-                _n_unknowns: usize,
-                _knowns: *const fmi3ValueReference,
-                _n_knowns: usize,
-                _seed: *const f64,
-                _n_seed: usize,
-                _sensitivity: *mut f64,
-                _n_sensitivity: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3GetAdjointDerivative",
-                        "not supported (providesAdjointDerivatives is false)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterConfigurationMode(
-                instance: fmi3Instance,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3EnterConfigurationMode",
-                        "this FMU has no structural parameters (no configuration mode)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3ExitConfigurationMode(
-                instance: fmi3Instance,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3ExitConfigurationMode",
-                        "this FMU has no structural parameters (no configuration mode)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetIntervalDecimal(
-                instance: fmi3Instance,
-                _vrs: *const fmi3ValueReference,
-                _nvr: usize,
-                _intervals: *mut f64,
-                _qualifiers: *mut ::std::ffi::c_int,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3GetIntervalDecimal",
-                        "this FMU has no clocks",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetIntervalFraction(
-                instance: fmi3Instance,
-                _vrs: *const fmi3ValueReference,
-                _nvr: usize,
-                _counters: *mut u64,
-                _resolutions: *mut u64,
-                _qualifiers: *mut ::std::ffi::c_int,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3GetIntervalFraction",
-                        "this FMU has no clocks",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetShiftDecimal(
-                instance: fmi3Instance,
-                _vrs: *const fmi3ValueReference,
-                _nvr: usize,
-                _shifts: *mut f64,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3GetShiftDecimal",
-                        "this FMU has no clocks",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetShiftFraction(
-                instance: fmi3Instance,
-                _vrs: *const fmi3ValueReference,
-                _nvr: usize,
-                _counters: *mut u64,
-                _resolutions: *mut u64,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3GetShiftFraction",
-                        "this FMU has no clocks",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetIntervalDecimal(
-                instance: fmi3Instance,
-                _vrs: *const fmi3ValueReference,
-                _nvr: usize,
-                _intervals: *const f64,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3SetIntervalDecimal",
-                        "this FMU has no clocks",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetIntervalFraction(
-                instance: fmi3Instance,
-                _vrs: *const fmi3ValueReference,
-                _nvr: usize,
-                _counters: *const u64,
-                _resolutions: *const u64,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3SetIntervalFraction",
-                        "this FMU has no clocks",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetShiftDecimal(
-                instance: fmi3Instance,
-                _vrs: *const fmi3ValueReference,
-                _nvr: usize,
-                _shifts: *const f64,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3SetShiftDecimal",
-                        "this FMU has no clocks",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetShiftFraction(
-                instance: fmi3Instance,
-                _vrs: *const fmi3ValueReference,
-                _nvr: usize,
-                _counters: *const u64,
-                _resolutions: *const u64,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3SetShiftFraction",
-                        "this FMU has no clocks",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(
-                instance: fmi3Instance,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3EvaluateDiscreteStates",
-                        "this FMU has no event mode (hasEventMode false)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
-                instance: fmi3Instance,
-                _discrete_states_need_update: *mut fmi3Boolean,
-                _terminate_simulation: *mut fmi3Boolean,
-                _nominals_changed: *mut fmi3Boolean,
-                _values_changed: *mut fmi3Boolean,
-                _next_event_time_defined: *mut fmi3Boolean,
-                _next_event_time: *mut f64,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3UpdateDiscreteStates",
-                        "this FMU has no event mode (hasEventMode false)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(
-                instance: fmi3Instance,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3EnterContinuousTimeMode",
-                        "this FMU supports Co-Simulation only (no Model Exchange)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
-                instance: fmi3Instance,
-                _no_set_prior: fmi3Boolean,
-                _enter_event_mode: *mut fmi3Boolean,
-                _terminate_simulation: *mut fmi3Boolean,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3CompletedIntegratorStep",
-                        "this FMU supports Co-Simulation only (no Model Exchange)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, _time: f64) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3SetTime",
-                        "this FMU supports Co-Simulation only (no Model Exchange)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetContinuousStates(
-                instance: fmi3Instance,
-                _states: *const f64,
-                _n: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3SetContinuousStates",
-                        "this FMU supports Co-Simulation only (no Model Exchange)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
-                instance: fmi3Instance,
-                _derivatives: *mut f64,
-                _n: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3GetContinuousStateDerivatives",
-                        "this FMU supports Co-Simulation only (no Model Exchange)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetEventIndicators(
-                instance: fmi3Instance,
-                _indicators: *mut f64,
-                _n: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3GetEventIndicators",
-                        "this FMU supports Co-Simulation only (no Model Exchange)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetContinuousStates(
-                instance: fmi3Instance,
-                _states: *mut f64,
-                _n: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3GetContinuousStates",
-                        "this FMU supports Co-Simulation only (no Model Exchange)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
-                instance: fmi3Instance,
-                _nominals: *mut f64,
-                _n: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3GetNominalsOfContinuousStates",
-                        "this FMU supports Co-Simulation only (no Model Exchange)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
-                instance: fmi3Instance,
-                _n: *mut usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3GetNumberOfEventIndicators",
-                        "this FMU supports Co-Simulation only (no Model Exchange)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
-                instance: fmi3Instance,
-                _n: *mut usize,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3GetNumberOfContinuousStates",
-                        "this FMU supports Co-Simulation only (no Model Exchange)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3EnterStepMode",
-                        "this FMU has no event mode: fmi3ExitInitializationMode enters Step Mode",
-                    )
-                }
-            }
-            #[no_mangle]
             pub unsafe extern "C" fn fmi3GetOutputDerivatives(
                 instance: fmi3Instance,
                 _vrs: *const fmi3ValueReference,
@@ -1055,20 +244,210 @@ macro_rules! export_fmu3 {
                     )
                 }
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3ActivateModelPartition(
-                instance: fmi3Instance,
-                _clock_reference: fmi3ValueReference,
-                _activation_time: f64,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::unsupported::<$model>(
-                        instance,
-                        "fmi3ActivateModelPartition",
-                        "this FMU supports Co-Simulation only (no Scheduled Execution)",
-                    )
-                }
-            }
+            $crate::__fmi3_symbols!(typed $model;
+                fmi3GetFloat64 get_float64 *mut fmi3Float64;
+                fmi3GetInt32 get_int32 *mut fmi3Int32;
+                fmi3GetBoolean get_boolean *mut fmi3Boolean;
+                fmi3GetString get_string *mut fmi3String;
+                fmi3SetFloat64 set_float64 *const fmi3Float64;
+                fmi3SetInt32 set_int32 *const fmi3Int32;
+                fmi3SetBoolean set_boolean *const fmi3Boolean;
+                fmi3SetString set_string *const fmi3String;
+            );
+            $crate::__fmi3_symbols!(absent $model;
+                fmi3GetFloat32 "Float32" (_values: *mut c_void, _n_values: usize);
+                fmi3GetInt8 "Int8" (_values: *mut c_void, _n_values: usize);
+                fmi3GetUInt8 "UInt8" (_values: *mut c_void, _n_values: usize);
+                fmi3GetInt16 "Int16" (_values: *mut c_void, _n_values: usize);
+                fmi3GetUInt16 "UInt16" (_values: *mut c_void, _n_values: usize);
+                fmi3GetUInt32 "UInt32" (_values: *mut c_void, _n_values: usize);
+                fmi3GetInt64 "Int64" (_values: *mut c_void, _n_values: usize);
+                fmi3GetUInt64 "UInt64" (_values: *mut c_void, _n_values: usize);
+                fmi3GetBinary "Binary" (_value_sizes: *mut usize, _values: *mut c_void, _n_values: usize);
+                fmi3GetClock "Clock" (_values: *mut fmi3Boolean);
+                fmi3SetFloat32 "Float32" (_values: *const c_void, _n_values: usize);
+                fmi3SetInt8 "Int8" (_values: *const c_void, _n_values: usize);
+                fmi3SetUInt8 "UInt8" (_values: *const c_void, _n_values: usize);
+                fmi3SetInt16 "Int16" (_values: *const c_void, _n_values: usize);
+                fmi3SetUInt16 "UInt16" (_values: *const c_void, _n_values: usize);
+                fmi3SetUInt32 "UInt32" (_values: *const c_void, _n_values: usize);
+                fmi3SetInt64 "Int64" (_values: *const c_void, _n_values: usize);
+                fmi3SetUInt64 "UInt64" (_values: *const c_void, _n_values: usize);
+                fmi3SetBinary "Binary" (_value_sizes: *const usize, _values: *const c_void, _n_values: usize);
+                fmi3SetClock "Clock" (_values: *const fmi3Boolean);
+            );
+            $crate::__fmi3_symbols!(refused $model;
+                fmi3EnterEventMode() "this FMU has no event mode (hasEventMode false)";
+                fmi3GetNumberOfVariableDependencies(
+                    _vr: fmi3ValueReference,
+                    _n: *mut usize,
+                ) "variable dependencies are not provided (see ModelStructure)";
+                fmi3GetVariableDependencies(
+                    _dependent: fmi3ValueReference,
+                    _element_indices_of_dependent: *mut usize,
+                    _independents: *mut fmi3ValueReference,
+                    _element_indices_of_independents: *mut usize,
+                    _dependency_kinds: *mut c_int,
+                    _n: usize,
+                ) "variable dependencies are not provided (see ModelStructure)";
+                fmi3GetAdjointDerivative(
+                    _unknowns: *const fmi3ValueReference,
+                    _n_unknowns: usize,
+                    _knowns: *const fmi3ValueReference,
+                    _n_knowns: usize,
+                    _seed: *const f64,
+                    _n_seed: usize,
+                    _sensitivity: *mut f64,
+                    _n_sensitivity: usize,
+                ) "not supported (providesAdjointDerivatives is false)";
+                fmi3EnterConfigurationMode(
+                ) "this FMU has no structural parameters (no configuration mode)";
+                fmi3ExitConfigurationMode(
+                ) "this FMU has no structural parameters (no configuration mode)";
+                fmi3GetIntervalDecimal(
+                    _vrs: *const fmi3ValueReference,
+                    _nvr: usize,
+                    _intervals: *mut f64,
+                    _qualifiers: *mut c_int,
+                ) "this FMU has no clocks";
+                fmi3GetIntervalFraction(
+                    _vrs: *const fmi3ValueReference,
+                    _nvr: usize,
+                    _counters: *mut u64,
+                    _resolutions: *mut u64,
+                    _qualifiers: *mut c_int,
+                ) "this FMU has no clocks";
+                fmi3GetShiftDecimal(
+                    _vrs: *const fmi3ValueReference,
+                    _nvr: usize,
+                    _shifts: *mut f64,
+                ) "this FMU has no clocks";
+                fmi3GetShiftFraction(
+                    _vrs: *const fmi3ValueReference,
+                    _nvr: usize,
+                    _counters: *mut u64,
+                    _resolutions: *mut u64,
+                ) "this FMU has no clocks";
+                fmi3SetIntervalDecimal(
+                    _vrs: *const fmi3ValueReference,
+                    _nvr: usize,
+                    _intervals: *const f64,
+                ) "this FMU has no clocks";
+                fmi3SetIntervalFraction(
+                    _vrs: *const fmi3ValueReference,
+                    _nvr: usize,
+                    _counters: *const u64,
+                    _resolutions: *const u64,
+                ) "this FMU has no clocks";
+                fmi3SetShiftDecimal(
+                    _vrs: *const fmi3ValueReference,
+                    _nvr: usize,
+                    _shifts: *const f64,
+                ) "this FMU has no clocks";
+                fmi3SetShiftFraction(
+                    _vrs: *const fmi3ValueReference,
+                    _nvr: usize,
+                    _counters: *const u64,
+                    _resolutions: *const u64,
+                ) "this FMU has no clocks";
+                fmi3EvaluateDiscreteStates() "this FMU has no event mode (hasEventMode false)";
+                fmi3UpdateDiscreteStates(
+                    _discrete_states_need_update: *mut fmi3Boolean,
+                    _terminate_simulation: *mut fmi3Boolean,
+                    _nominals_changed: *mut fmi3Boolean,
+                    _values_changed: *mut fmi3Boolean,
+                    _next_event_time_defined: *mut fmi3Boolean,
+                    _next_event_time: *mut f64,
+                ) "this FMU has no event mode (hasEventMode false)";
+                fmi3EnterContinuousTimeMode(
+                ) "this FMU supports Co-Simulation only (no Model Exchange)";
+                fmi3CompletedIntegratorStep(
+                    _no_set_prior: fmi3Boolean,
+                    _enter_event_mode: *mut fmi3Boolean,
+                    _terminate_simulation: *mut fmi3Boolean,
+                ) "this FMU supports Co-Simulation only (no Model Exchange)";
+                fmi3SetTime(_time: f64) "this FMU supports Co-Simulation only (no Model Exchange)";
+                fmi3SetContinuousStates(
+                    _states: *const f64,
+                    _n: usize,
+                ) "this FMU supports Co-Simulation only (no Model Exchange)";
+                fmi3GetContinuousStateDerivatives(
+                    _derivatives: *mut f64,
+                    _n: usize,
+                ) "this FMU supports Co-Simulation only (no Model Exchange)";
+                fmi3GetEventIndicators(
+                    _indicators: *mut f64,
+                    _n: usize,
+                ) "this FMU supports Co-Simulation only (no Model Exchange)";
+                fmi3GetContinuousStates(
+                    _states: *mut f64,
+                    _n: usize,
+                ) "this FMU supports Co-Simulation only (no Model Exchange)";
+                fmi3GetNominalsOfContinuousStates(
+                    _nominals: *mut f64,
+                    _n: usize,
+                ) "this FMU supports Co-Simulation only (no Model Exchange)";
+                fmi3GetNumberOfEventIndicators(
+                    _n: *mut usize,
+                ) "this FMU supports Co-Simulation only (no Model Exchange)";
+                fmi3GetNumberOfContinuousStates(
+                    _n: *mut usize,
+                ) "this FMU supports Co-Simulation only (no Model Exchange)";
+                fmi3EnterStepMode(
+                ) "this FMU has no event mode: fmi3ExitInitializationMode enters Step Mode";
+                fmi3ActivateModelPartition(
+                    _clock_reference: fmi3ValueReference,
+                    _activation_time: f64,
+                ) "this FMU supports Co-Simulation only (no Scheduled Execution)";
+            );
         };
     };
+}
+
+/// The FMI 3.0 symbols of one shape, for [`export_fmu3`]: `typed` forwards an accessor of a type
+/// the FMUs have to its function in [`crate::fmi3::ffi`]; `absent` refuses an accessor of a type
+/// they have no variable of; `refused` refuses a function the FMUs do not provide, with its reason.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_symbols {
+    (typed $model:ty; $($name:ident $function:ident $values:ty;)*) => {$(
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            instance: $crate::fmi3::types::fmi3Instance,
+            vrs: *const $crate::fmi3::types::fmi3ValueReference,
+            nvr: usize,
+            values: $values,
+            n_values: usize,
+        ) -> $crate::fmi3::types::fmi3Status {
+            unsafe { $crate::fmi3::ffi::$function::<$model>(instance, vrs, nvr, values, n_values) }
+        }
+    )*};
+    (absent $model:ty; $($name:ident $type_name:literal ($($arg:ident: $ty:ty),* $(,)?);)*) => {$(
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            instance: $crate::fmi3::types::fmi3Instance,
+            vrs: *const $crate::fmi3::types::fmi3ValueReference,
+            nvr: usize,
+            $($arg: $ty),*
+        ) -> $crate::fmi3::types::fmi3Status {
+            unsafe {
+                $crate::fmi3::ffi::no_variables_of_type::<$model>(
+                    instance,
+                    stringify!($name),
+                    $type_name,
+                    vrs,
+                    nvr,
+                )
+            }
+        }
+    )*};
+    (refused $model:ty; $($name:ident ($($arg:ident: $ty:ty),* $(,)?) $why:literal;)*) => {$(
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            instance: $crate::fmi3::types::fmi3Instance,
+            $($arg: $ty),*
+        ) -> $crate::fmi3::types::fmi3Status {
+            unsafe { $crate::fmi3::ffi::unsupported::<$model>(instance, stringify!($name), $why) }
+        }
+    )*};
 }
