@@ -40,6 +40,18 @@ pub fn rust_source(md: &ModelDescription, origin: &str) -> String {
         );
     }
     let _ = writeln!(s, "];");
+    let _ = writeln!(
+        s,
+        "/// The structured name of the variable with value reference `vr` (unique across \
+         types), for messages."
+    );
+    let _ = writeln!(s, "#[allow(dead_code)]");
+    let _ = writeln!(s, "pub fn name_of(vr: u32) -> &'static str {{");
+    let _ = writeln!(
+        s,
+        "    VARIABLES.iter().find(|v| v.vr == vr).map_or(\"(unknown variable)\", |v| v.name)"
+    );
+    let _ = writeln!(s, "}}");
     let _ = writeln!(s, "/// Value references, one constant per variable.");
     let _ = writeln!(s, "pub mod vr {{");
     for v in &md.variables {
@@ -65,7 +77,79 @@ pub fn rust_source(md: &ModelDescription, origin: &str) -> String {
         }
     }
     let _ = writeln!(s, "}}");
+    field_accessors(&mut s, md);
     s
+}
+
+/// `field_accessors!(Model)`: for every variable whose table entry names a `field`, the Real /
+/// Integer / Boolean read and `&mut` place by value reference, as methods of the model type. The
+/// FMU crate invokes it once; its `get_*` / `set_*` then dispatch through these and match by
+/// hand only what is computed (outputs) or checked across variables.
+fn field_accessors(s: &mut String, md: &ModelDescription) {
+    use crate::model::VarType;
+    let _ = writeln!(
+        s,
+        "/// The read and `&mut` place of every variable whose table entry names a `field`, as \
+         methods of the model type `$model` (invoke once: `field_accessors!(MyModel);`)."
+    );
+    let _ = writeln!(s, "#[allow(unused_macros)]");
+    let _ = writeln!(s, "macro_rules! field_accessors {{");
+    let _ = writeln!(s, "    ($model:ty) => {{");
+    let _ = writeln!(s, "        #[allow(dead_code)]");
+    let _ = writeln!(s, "        impl $model {{");
+    for (ty, rust, what) in [
+        (VarType::Real, "f64", "real"),
+        (VarType::Integer, "i32", "integer"),
+        (VarType::Boolean, "bool", "boolean"),
+    ] {
+        let fields: Vec<_> = md
+            .variables
+            .iter()
+            .filter(|v| v.ty == ty)
+            .filter_map(|v| v.field.as_deref().map(|f| (const_ident(&v.name), f)))
+            .collect();
+        let _ = writeln!(
+            s,
+            "            /// The {} variable with value reference `vr`, if it names a field.",
+            ty.as_str()
+        );
+        let _ = writeln!(
+            s,
+            "            pub(crate) fn {what}_field(&self, vr: u32) -> Option<{rust}> {{"
+        );
+        write_match(s, &fields, "self.");
+        let _ = writeln!(s, "            }}");
+        let _ = writeln!(
+            s,
+            "            /// The place of the {} variable `vr`, if it names a field.",
+            ty.as_str()
+        );
+        let _ = writeln!(
+            s,
+            "            pub(crate) fn {what}_field_mut(&mut self, vr: u32) -> Option<&mut {rust}> {{"
+        );
+        write_match(s, &fields, "&mut self.");
+        let _ = writeln!(s, "            }}");
+    }
+    let _ = writeln!(s, "        }}");
+    let _ = writeln!(s, "    }};");
+    let _ = writeln!(s, "}}");
+}
+
+/// The body of one accessor: a match from value reference to `{prefix}{field}`, or `None` for a
+/// type without fields (a match of only `_ => return None` would be unreachable code).
+fn write_match(s: &mut String, fields: &[(String, &str)], prefix: &str) {
+    if fields.is_empty() {
+        let _ = writeln!(s, "                let _ = vr;");
+        let _ = writeln!(s, "                None");
+        return;
+    }
+    let _ = writeln!(s, "                Some(match vr {{");
+    for (c, f) in fields {
+        let _ = writeln!(s, "                    vr::{c} => {prefix}{f},");
+    }
+    let _ = writeln!(s, "                    _ => return None,");
+    let _ = writeln!(s, "                }})");
 }
 
 /// One `fmi2::Variable` entry read back from generated source: (name, vr, type, causality,

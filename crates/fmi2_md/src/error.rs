@@ -185,6 +185,22 @@ pub enum ValidationError {
         /// `min/max` or `unit/displayUnit`.
         field: &'static str,
     },
+    /// A variable's `field` is not a Rust place (snake-case identifiers joined by `.`, optionally
+    /// indexed by a literal).
+    #[error("`{name}`: field `{field}` is not a Rust place such as `settings.limits.rate_m_per_s`")]
+    BadField {
+        /// The variable.
+        name: String,
+        /// The field as written.
+        field: String,
+    },
+    /// A String variable names a `field`: strings are copied in and out by the model's own
+    /// accessors, not through a place.
+    #[error("`{name}`: a String variable cannot name a `field`")]
+    FieldOnString {
+        /// The variable.
+        name: String,
+    },
     /// A variable's unit has no `[[units]]` entry in the table.
     #[error("`{name}`: unit `{unit}` is not defined in [[units]]")]
     UnknownUnit {

@@ -345,6 +345,9 @@ pub struct ScalarVariable {
     /// For outputs: the inputs this output depends on directly; `Some(vec![])` = no direct
     /// feed-through (`dependencies=""`), `None` = attribute omitted (depends on all inputs).
     pub dependencies: Option<Vec<String>>,
+    /// The Rust place (relative to the FMU's model struct) that holds the value, e.g.
+    /// `settings.profile.duration_s`: the generated accessors read and write it.
+    pub field: Option<String>,
 }
 
 impl ScalarVariable {

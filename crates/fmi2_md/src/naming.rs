@@ -15,6 +15,24 @@ pub fn is_structured_name(s: &str) -> bool {
     !s.is_empty() && s.split('.').all(is_c_identifier)
 }
 
+/// `true` for a Rust place expression the generated accessors can use: snake-case identifiers
+/// joined by `.`, each optionally indexed by a literal (`settings.wind[2]`, `inputs.trim.u_m_per_s`).
+#[must_use]
+pub fn is_field_path(s: &str) -> bool {
+    !s.is_empty()
+        && s.split('.').all(|part| {
+            let (ident, rest) = part.split_once('[').unwrap_or((part, ""));
+            let index_ok = rest.is_empty()
+                || rest
+                    .strip_suffix(']')
+                    .is_some_and(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()));
+            let lower = ident
+                .chars()
+                .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_');
+            is_c_identifier(ident) && lower && index_ok
+        })
+}
+
 /// Rust constant identifier of a structured name: `.` -> `_`, camelCase -> SNAKE_CASE.
 /// `profile.initialRadius` -> `PROFILE_INITIAL_RADIUS`, `rotor.beta1c` -> `ROTOR_BETA1C`.
 #[must_use]

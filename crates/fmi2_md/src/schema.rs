@@ -55,4 +55,6 @@ pub(crate) struct RawVariable {
     pub max: Option<toml::Value>,
     pub description: String,
     pub dependencies: Option<Vec<String>>,
+    /// The Rust place the FMU crate keeps the value in, relative to the model (`self`).
+    pub field: Option<String>,
 }

@@ -230,6 +230,16 @@ fn check_variable(raw: RawVariable, units: &[Unit], errors: &mut Vec<E>) -> Opti
     if raw.dependencies.is_some() && raw.causality != Causality::Output {
         errors.push(E::DependenciesOnNonOutput { name: name.clone() });
     }
+    if let Some(f) = &raw.field {
+        if !crate::naming::is_field_path(f) {
+            errors.push(E::BadField {
+                name: name.clone(),
+                field: f.clone(),
+            });
+        } else if raw.ty == VarType::String {
+            errors.push(E::FieldOnString { name: name.clone() });
+        }
+    }
 
     (errors.len() == n0).then_some(ScalarVariable {
         name,
@@ -245,6 +255,7 @@ fn check_variable(raw: RawVariable, units: &[Unit], errors: &mut Vec<E>) -> Opti
         max,
         description: raw.description,
         dependencies: raw.dependencies,
+        field: raw.field,
     })
 }
 

@@ -158,82 +158,62 @@ impl Model for SpanActuator {
     }
 
     fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
-        let s = &self.settings;
+        if let Some(x) = self.real_field(vr) {
+            return Ok(x);
+        }
+        let a = self.current()?.actuator;
         Ok(match vr {
-            vr::PROFILE_INITIAL_RADIUS => s.initial_radius_m,
-            vr::PROFILE_TARGET_RADIUS => s.target_radius_m,
-            vr::PROFILE_START_TIME => s.start_time_s,
-            vr::PROFILE_DURATION => s.duration_s,
-            vr::LIMITS_RATE => s.rate_limit_m_per_s,
-            vr::LIMITS_MIN_RADIUS => s.min_radius_m,
-            vr::LIMITS_MAX_RADIUS => s.max_radius_m,
-            vr::COMMAND_RADIUS => s.command_radius_m,
-            vr::ROTOR_RADIUS => self.current()?.actuator.radius_m(),
-            vr::ROTOR_RADIUS_RATE => self.current()?.actuator.rate_m_per_s(),
-            vr::PROFILE_COMMANDED_RADIUS => self.current()?.actuator.command_m(),
+            vr::ROTOR_RADIUS => a.radius_m(),
+            vr::ROTOR_RADIUS_RATE => a.rate_m_per_s(),
+            vr::PROFILE_COMMANDED_RADIUS => a.command_m(),
             other => return Err(format!("no Real variable with value reference {other}").into()),
         })
     }
 
     fn set_real(&mut self, vr: u32, value: f64, _log: &Logger) -> Result<(), ModelError> {
-        let s = &mut self.settings;
-        match vr {
-            vr::PROFILE_INITIAL_RADIUS => {
-                s.initial_radius_m = finite("profile.initialRadius", value)?;
+        let value = finite(name_of(vr), value)?;
+        if vr == vr::LIMITS_RATE {
+            // Tunable: while running, the new limit applies from the next step on.
+            let s = &self.settings;
+            if let Some(r) = &mut self.running {
+                r.limits = Limits::new(value, s.min_radius_m, s.max_radius_m)
+                    .map_err(|e| ModelError::Error(e.to_string()))?;
             }
-            vr::PROFILE_TARGET_RADIUS => s.target_radius_m = finite("profile.targetRadius", value)?,
-            vr::PROFILE_START_TIME => s.start_time_s = finite("profile.startTime", value)?,
-            vr::PROFILE_DURATION => s.duration_s = finite("profile.duration", value)?,
-            vr::LIMITS_MIN_RADIUS => s.min_radius_m = finite("limits.minRadius", value)?,
-            vr::LIMITS_MAX_RADIUS => s.max_radius_m = finite("limits.maxRadius", value)?,
-            vr::COMMAND_RADIUS => s.command_radius_m = finite("command.radius", value)?,
-            vr::LIMITS_RATE => {
-                finite("limits.rate", value)?;
-                // Tunable: while running, the new limit applies from the next step on.
-                if let Some(r) = &mut self.running {
-                    r.limits = Limits::new(value, s.min_radius_m, s.max_radius_m)
-                        .map_err(|e| ModelError::Error(e.to_string()))?;
-                }
-                s.rate_limit_m_per_s = value;
-            }
-            other => return Err(format!("Real value reference {other} cannot be set").into()),
         }
+        let place = self
+            .real_field_mut(vr)
+            .ok_or_else(|| format!("Real value reference {vr} cannot be set"))?;
+        *place = value;
         Ok(())
     }
 
     fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
-        match vr {
-            vr::PROFILE_SHAPE => Ok(self.settings.shape),
-            other => Err(format!("no Integer variable with value reference {other}").into()),
-        }
+        self.integer_field(vr)
+            .ok_or_else(|| format!("no Integer variable with value reference {vr}").into())
     }
 
     fn set_integer(&mut self, vr: u32, value: i32, _log: &Logger) -> Result<(), ModelError> {
-        match vr {
-            vr::PROFILE_SHAPE => {
-                Shape::try_from(value).map_err(|e| ModelError::Error(e.to_string()))?;
-                self.settings.shape = value;
-                Ok(())
-            }
-            other => Err(format!("Integer value reference {other} cannot be set").into()),
+        if vr == vr::PROFILE_SHAPE {
+            Shape::try_from(value).map_err(|e| ModelError::Error(e.to_string()))?;
         }
+        let place = self
+            .integer_field_mut(vr)
+            .ok_or_else(|| format!("Integer value reference {vr} cannot be set"))?;
+        *place = value;
+        Ok(())
     }
 
     fn get_boolean(&self, vr: u32) -> Result<bool, ModelError> {
-        match vr {
-            vr::COMMAND_USE_EXTERNAL => Ok(self.settings.use_external),
-            other => Err(format!("no Boolean variable with value reference {other}").into()),
-        }
+        self.boolean_field(vr)
+            .ok_or_else(|| format!("no Boolean variable with value reference {vr}").into())
     }
 
     fn set_boolean(&mut self, vr: u32, value: bool, _log: &Logger) -> Result<(), ModelError> {
-        match vr {
-            vr::COMMAND_USE_EXTERNAL => {
-                self.settings.use_external = value;
-                Ok(())
-            }
-            other => Err(format!("Boolean value reference {other} cannot be set").into()),
-        }
+        let place = self
+            .boolean_field_mut(vr)
+            .ok_or_else(|| format!("Boolean value reference {vr} cannot be set"))?;
+        *place = value;
+        Ok(())
     }
 
     fn setup_experiment(
@@ -300,4 +280,5 @@ impl Model for SpanActuator {
     }
 }
 
+field_accessors!(SpanActuator);
 fmi2::export_fmu!(SpanActuator);

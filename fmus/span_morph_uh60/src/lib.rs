@@ -39,15 +39,6 @@ use uh60::vehicle::{Environment, Vehicle, VehicleConfig};
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 
-/// The variable name of a value reference (for messages).
-#[must_use]
-pub fn name_of(vr: u32) -> &'static str {
-    VARIABLES
-        .iter()
-        .find(|v| v.vr == vr)
-        .map_or("(unknown variable)", |v| v.name)
-}
-
 /// The initial point of a set of parameters, with the vehicle built for them.
 struct Prepared<R> {
     /// Parameters (and, when untrimmed, inputs) this was computed from.

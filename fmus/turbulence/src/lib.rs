@@ -23,15 +23,6 @@ use turbulence::{DrydenParameters, Field, Sample};
 
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
 
-/// The variable name of a value reference (for messages).
-#[must_use]
-pub fn name_of(vr: u32) -> &'static str {
-    VARIABLES
-        .iter()
-        .find(|v| v.vr == vr)
-        .map_or("(unknown variable)", |v| v.name)
-}
-
 /// The published outputs, in value-reference order from `wind.north`.
 pub(crate) const N_OUTPUTS: usize = 7;
 
@@ -121,31 +112,35 @@ impl Model for Turbulence {
                 p.length_m[i - 3]
             });
         }
-        self.settings
-            .get_real(vr)
-            .or_else(|| self.inputs.get_real(vr))
+        self.real_field(vr)
             .ok_or_else(|| ModelError::Error(format!("no Real variable with value reference {vr}")))
     }
 
     fn set_real(&mut self, vr: u32, value: f64, _log: &Logger) -> Result<(), ModelError> {
-        if self.inputs.set_real(vr, value)? || self.settings.set_real(vr, value)? {
-            return Ok(());
+        if matches!(vr, vr::AIRSPEED | vr::HEADING) {
+            Inputs::check_real(vr, value)?;
+        } else {
+            Settings::check_real(vr, value)?;
         }
-        Err(format!("Real value reference {vr} cannot be set").into())
+        let place = self
+            .real_field_mut(vr)
+            .ok_or_else(|| format!("Real value reference {vr} cannot be set"))?;
+        *place = value;
+        Ok(())
     }
 
     fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
-        self.settings
-            .get_integer(vr)
+        self.integer_field(vr)
             .ok_or_else(|| format!("no Integer variable with value reference {vr}").into())
     }
 
     fn set_integer(&mut self, vr: u32, value: i32, _log: &Logger) -> Result<(), ModelError> {
-        if self.settings.set_integer(vr, value)? {
-            Ok(())
-        } else {
-            Err(format!("Integer value reference {vr} cannot be set").into())
-        }
+        Settings::check_integer(vr, value)?;
+        let place = self
+            .integer_field_mut(vr)
+            .ok_or_else(|| format!("Integer value reference {vr} cannot be set"))?;
+        *place = value;
+        Ok(())
     }
 
     fn exit_initialization(&mut self, log: &Logger) -> Result<(), ModelError> {
@@ -214,4 +209,5 @@ impl Model for Turbulence {
     }
 }
 
+field_accessors!(Turbulence);
 fmi2::export_fmu!(Turbulence);

@@ -65,39 +65,12 @@ impl Settings {
         }
     }
 
-    fn real_mut(&mut self, vr: u32) -> Option<&mut f64> {
-        Some(match vr {
-            vr::TURBULENCE_ALTITUDE => &mut self.altitude_m,
-            vr::TURBULENCE_WIND_AT20FT => &mut self.wind_at_20ft_m_per_s,
-            vr::TURBULENCE_SIGMA_U => &mut self.sigma_m_per_s[0],
-            vr::TURBULENCE_SIGMA_V => &mut self.sigma_m_per_s[1],
-            vr::TURBULENCE_SIGMA_W => &mut self.sigma_m_per_s[2],
-            vr::TURBULENCE_LENGTH_U => &mut self.length_m[0],
-            vr::TURBULENCE_LENGTH_V => &mut self.length_m[1],
-            vr::TURBULENCE_LENGTH_W => &mut self.length_m[2],
-            vr::GUST_AMPLITUDE => &mut self.gust_amplitude_m_per_s,
-            vr::GUST_LENGTH => &mut self.gust_length_m,
-            vr::GUST_START_TIME => &mut self.gust_start_time_s,
-            vr::TURBULENCE_RAMP_TIME => &mut self.ramp_s,
-            _ => return None,
-        })
-    }
-
-    #[must_use]
-    pub fn get_real(&self, vr: u32) -> Option<f64> {
-        let mut copy = *self;
-        copy.real_mut(vr).map(|x| *x)
-    }
-
-    /// Sets a Real parameter after checking it; `Ok(false)` if `vr` is not one.
+    /// Checks a Real parameter's value before it is set (every Real parameter names its field
+    /// in the table): finite, and not negative or positive where the physics needs it.
     ///
     /// # Errors
-    /// A non-finite value; a negative sigma, altitude, wind speed or ramp-in time; a length that
-    /// is not positive. Nothing changes.
-    pub fn set_real(&mut self, vr: u32, value: f64) -> Result<bool, ModelError> {
-        let Some(slot) = self.real_mut(vr) else {
-            return Ok(false);
-        };
+    /// The refusal, naming the variable; nothing changes.
+    pub fn check_real(vr: u32, value: f64) -> Result<(), ModelError> {
         if !value.is_finite() {
             return Err(refuse(vr, value, "not finite"));
         }
@@ -110,7 +83,7 @@ impl Settings {
             | vr::TURBULENCE_RAMP_TIME
                 if value < 0.0 =>
             {
-                return Err(refuse(vr, value, "must not be negative"));
+                Err(refuse(vr, value, "must not be negative"))
             }
             vr::TURBULENCE_LENGTH_U
             | vr::TURBULENCE_LENGTH_V
@@ -118,46 +91,26 @@ impl Settings {
             | vr::GUST_LENGTH
                 if value <= 0.0 =>
             {
-                return Err(refuse(vr, value, "must be positive"));
+                Err(refuse(vr, value, "must be positive"))
             }
-            _ => {}
-        }
-        *slot = value;
-        Ok(true)
-    }
-
-    #[must_use]
-    pub fn get_integer(&self, vr: u32) -> Option<i32> {
-        match vr {
-            vr::TURBULENCE_SEED => Some(self.seed),
-            vr::TURBULENCE_INTENSITY => Some(self.intensity),
-            vr::GUST_AXIS => Some(self.gust_axis),
-            _ => None,
+            _ => Ok(()),
         }
     }
 
-    /// Sets an Integer parameter after checking it; `Ok(false)` if `vr` is not one.
+    /// Checks an Integer parameter's value before it is set: the intensity and gust axis codes.
     ///
     /// # Errors
-    /// An intensity outside 0-3 or an axis outside 1-3.
-    pub fn set_integer(&mut self, vr: u32, value: i32) -> Result<bool, ModelError> {
+    /// An unknown code, with the codes listed; nothing changes.
+    pub fn check_integer(vr: u32, value: i32) -> Result<(), ModelError> {
         match vr {
-            vr::TURBULENCE_SEED => self.seed = value,
-            vr::TURBULENCE_INTENSITY => {
-                intensity_of(value)?;
-                self.intensity = value;
-            }
-            vr::GUST_AXIS => {
-                GustAxis::from_code(value).map_err(|_| {
-                    ModelError::Error(format!(
-                        "gust.axis = {value} refused: 1 = north, 2 = east, 3 = down"
-                    ))
-                })?;
-                self.gust_axis = value;
-            }
-            _ => return Ok(false),
+            vr::TURBULENCE_INTENSITY => intensity_of(value).map(|_| ()),
+            vr::GUST_AXIS => GustAxis::from_code(value).map(|_| ()).map_err(|_| {
+                ModelError::Error(format!(
+                    "gust.axis = {value} refused: 1 = north, 2 = east, 3 = down"
+                ))
+            }),
+            _ => Ok(()),
         }
-        Ok(true)
     }
 
     /// The intensities and lengths in use: the standard's for intensity 1-3, the custom ones
@@ -250,32 +203,17 @@ impl Inputs {
         }
     }
 
-    #[must_use]
-    pub fn get_real(&self, vr: u32) -> Option<f64> {
-        match vr {
-            vr::AIRSPEED => Some(self.airspeed_m_per_s),
-            vr::HEADING => Some(self.heading_rad),
-            _ => None,
-        }
-    }
-
-    /// Sets an input; `Ok(false)` if `vr` is not one.
+    /// Checks an input's value before it is set: finite, and a non-negative airspeed.
     ///
     /// # Errors
-    /// A non-finite value or a negative airspeed (nothing changes).
-    pub fn set_real(&mut self, vr: u32, value: f64) -> Result<bool, ModelError> {
-        let slot = match vr {
-            vr::AIRSPEED => &mut self.airspeed_m_per_s,
-            vr::HEADING => &mut self.heading_rad,
-            _ => return Ok(false),
-        };
+    /// The refusal, naming the input; nothing changes.
+    pub fn check_real(vr: u32, value: f64) -> Result<(), ModelError> {
         if !value.is_finite() {
             return Err(refuse(vr, value, "not finite (state unchanged)"));
         }
         if vr == vr::AIRSPEED && value < 0.0 {
             return Err(refuse(vr, value, "must not be negative (state unchanged)"));
         }
-        *slot = value;
-        Ok(true)
+        Ok(())
     }
 }
