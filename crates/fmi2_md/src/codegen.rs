@@ -86,17 +86,34 @@ pub fn rust_source(md: &ModelDescription, origin: &str) -> String {
 /// FMU crate invokes it once; its `get_*` / `set_*` then dispatch through these and match by
 /// hand only what is computed (outputs) or checked across variables.
 fn field_accessors(s: &mut String, md: &ModelDescription) {
-    use crate::model::VarType;
     let _ = writeln!(
         s,
         "/// The read and `&mut` place of every variable whose table entry names a `field`, as \
          methods of the model type `$model` (invoke once: `field_accessors!(MyModel);`)."
     );
+    let mut body = String::new();
+    accessor_methods(&mut body, md);
     let _ = writeln!(s, "#[allow(unused_macros)]");
     let _ = writeln!(s, "macro_rules! field_accessors {{");
-    let _ = writeln!(s, "    ($model:ty) => {{");
-    let _ = writeln!(s, "        #[allow(dead_code)]");
-    let _ = writeln!(s, "        impl $model {{");
+    // A model type generic over its rotor (`Uh60Fmu<R>`) is written `impl<R> Uh60Fmu<R>`.
+    // The generic arm first: a `ty` fragment that fails to parse is an error, not a miss.
+    for (pattern, header) in [
+        ("(impl<$g:ident> $model:ty)", "impl<$g> $model"),
+        ("($model:ty)", "impl $model"),
+    ] {
+        let _ = writeln!(s, "    {pattern} => {{");
+        let _ = writeln!(s, "        #[allow(dead_code)]");
+        let _ = writeln!(s, "        {header} {{");
+        s.push_str(&body);
+        let _ = writeln!(s, "        }}");
+        let _ = writeln!(s, "    }};");
+    }
+    let _ = writeln!(s, "}}");
+}
+
+/// The methods of [`field_accessors`]: a read and a place per base type.
+fn accessor_methods(s: &mut String, md: &ModelDescription) {
+    use crate::model::VarType;
     for (ty, rust, what) in [
         (VarType::Real, "f64", "real"),
         (VarType::Integer, "i32", "integer"),
@@ -131,9 +148,6 @@ fn field_accessors(s: &mut String, md: &ModelDescription) {
         write_match(s, &fields, "&mut self.");
         let _ = writeln!(s, "            }}");
     }
-    let _ = writeln!(s, "        }}");
-    let _ = writeln!(s, "    }};");
-    let _ = writeln!(s, "}}");
 }
 
 /// The body of one accessor: a match from value reference to `{prefix}{field}`, or `None` for a

@@ -187,7 +187,9 @@ pub enum ValidationError {
     },
     /// A variable's `field` is not a Rust place (snake-case identifiers joined by `.`, optionally
     /// indexed by a literal).
-    #[error("`{name}`: field `{field}` is not a Rust place such as `settings.limits.rate_m_per_s`")]
+    #[error(
+        "`{name}`: field `{field}` is not a Rust place such as `settings.limits.rate_m_per_s`"
+    )]
     BadField {
         /// The variable.
         name: String,

@@ -183,21 +183,24 @@ impl<R: Plant> Model for Uh60Fmu<R> {
                 return Ok(v);
             }
         }
-        self.params
-            .get_real(vr)
-            .or_else(|| self.inputs.get_real(vr))
-            .or_else(|| self.wind.get_real(vr))
+        self.real_field(vr)
             .ok_or_else(|| ModelError::Error(format!("no Real variable with value reference {vr}")))
     }
 
     fn set_real(&mut self, vr: u32, value: f64, _log: &Logger) -> Result<(), ModelError> {
-        if self.inputs.set_real(vr, value)?
-            || self.wind.set_real(vr, value)?
-            || self.params.set_real(vr, value)?
-        {
-            return Ok(());
+        let input = VARIABLES
+            .iter()
+            .any(|v| v.vr == vr && v.causality == fmi2::Causality::Input);
+        if input {
+            settings::check_input(vr, value)?;
+        } else {
+            Parameters::check_real(vr, value)?;
         }
-        Err(format!("Real value reference {vr} cannot be set").into())
+        let place = self
+            .real_field_mut(vr)
+            .ok_or_else(|| format!("Real value reference {vr} cannot be set"))?;
+        *place = value;
+        Ok(())
     }
 
     fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
@@ -216,10 +219,10 @@ impl<R: Plant> Model for Uh60Fmu<R> {
     }
 
     fn get_boolean(&self, vr: u32) -> Result<bool, ModelError> {
+        if let Some(b) = self.boolean_field(vr) {
+            return Ok(b);
+        }
         match vr {
-            vr::TRIM_ENABLED => Ok(self.params.trim_enabled),
-            vr::ENGINE_ENABLED => Ok(self.params.engine_enabled),
-            vr::ROTOR_WAKE_CURVATURE => Ok(self.params.wake_curvature),
             vr::TRIM_CONVERGED => self.with_published(|p| p.trim_converged),
             vr::ROTOR_RADIUS_CLAMPED => self.with_published(|p| p.radius_clamped),
             vr::ROTOR_FLAP_STOP_HIT => self.with_published(|p| p.flap_stop_hit),
@@ -228,21 +231,11 @@ impl<R: Plant> Model for Uh60Fmu<R> {
     }
 
     fn set_boolean(&mut self, vr: u32, value: bool, _log: &Logger) -> Result<(), ModelError> {
-        match vr {
-            vr::TRIM_ENABLED => {
-                self.params.trim_enabled = value;
-                Ok(())
-            }
-            vr::ENGINE_ENABLED => {
-                self.params.engine_enabled = value;
-                Ok(())
-            }
-            vr::ROTOR_WAKE_CURVATURE => {
-                self.params.wake_curvature = value;
-                Ok(())
-            }
-            other => Err(format!("Boolean value reference {other} cannot be set").into()),
-        }
+        let place = self
+            .boolean_field_mut(vr)
+            .ok_or_else(|| format!("Boolean value reference {vr} cannot be set"))?;
+        *place = value;
+        Ok(())
     }
 
     fn setup_experiment(
@@ -428,4 +421,5 @@ impl<R: Plant> Model for Uh60Fmu<R> {
 /// The shipped FMU: the vehicle with the library's blade-element main rotor.
 pub type SpanMorphUH60 = Uh60Fmu<uh60::rotor::MainRotor>;
 
+field_accessors!(impl<R> Uh60Fmu<R>);
 fmi2::export_fmu!(SpanMorphUH60);

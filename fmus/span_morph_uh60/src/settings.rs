@@ -27,36 +27,6 @@ impl WindInput {
     pub fn ned(&self) -> Vec3 {
         Vec3::from(self.ned_m_per_s)
     }
-
-    fn index(vr: u32) -> Option<usize> {
-        match vr {
-            vr::WIND_NORTH => Some(0),
-            vr::WIND_EAST => Some(1),
-            vr::WIND_DOWN => Some(2),
-            _ => None,
-        }
-    }
-
-    #[must_use]
-    pub fn get_real(&self, vr: u32) -> Option<f64> {
-        Self::index(vr).map(|i| self.ned_m_per_s[i])
-    }
-
-    /// Sets a wind input; a NaN or infinite value is refused and nothing changes.
-    /// `Ok(false)` if `vr` is not a wind input.
-    pub fn set_real(&mut self, vr: u32, value: f64) -> Result<bool, ModelError> {
-        let Some(i) = Self::index(vr) else {
-            return Ok(false);
-        };
-        if !value.is_finite() {
-            return Err(ModelError::Error(format!(
-                "input {} = {value} refused: not finite (state unchanged)",
-                crate::name_of(vr)
-            )));
-        }
-        self.ned_m_per_s[i] = value;
-        Ok(true)
-    }
 }
 
 /// The five pilot inputs and the radius, as last set by the master.
@@ -184,52 +154,13 @@ impl Parameters {
         }
     }
 
-    /// The Real parameter a value reference names, mutably; `None` if it is not one.
-    fn real_mut(&mut self, vr: u32) -> Option<&mut f64> {
-        let i = &mut self.initial;
-        Some(match vr {
-            vr::TRIM_AIRSPEED => &mut self.airspeed_m_per_s,
-            vr::TRIM_FLIGHT_PATH_ANGLE => &mut self.flight_path_angle_rad,
-            vr::TRIM_HEADING => &mut self.heading_rad,
-            vr::TRIM_SIDESLIP => &mut self.sideslip_rad,
-            vr::TRIM_TURN_RATE => &mut self.turn_rate_rad_per_s,
-            vr::TRIM_ALTITUDE => &mut self.altitude_m,
-            vr::TRIM_RADIUS => &mut self.trim_radius_m,
-            vr::MASS_GROSS_WEIGHT => &mut self.gross_weight_kg,
-            vr::MASS_CG_STATION => &mut self.cg_station_m,
-            vr::MASS_CG_WATERLINE => &mut self.cg_waterline_m,
-            vr::MASS_CG_BUTTLINE => &mut self.cg_buttline_m,
-            vr::ENVIRONMENT_TEMPERATURE_OFFSET => &mut self.temperature_offset_k,
-            vr::INTEGRATION_SUB_STEP => &mut self.sub_step_s,
-            vr::INITIAL_U => &mut i.u_m_per_s,
-            vr::INITIAL_V => &mut i.v_m_per_s,
-            vr::INITIAL_W => &mut i.w_m_per_s,
-            vr::INITIAL_P => &mut i.p_rad_per_s,
-            vr::INITIAL_Q => &mut i.q_rad_per_s,
-            vr::INITIAL_R => &mut i.r_rad_per_s,
-            vr::INITIAL_PHI => &mut i.phi_rad,
-            vr::INITIAL_THETA => &mut i.theta_rad,
-            vr::INITIAL_OMEGA => &mut i.omega_rad_per_s,
-            vr::INITIAL_BETA0 => &mut i.beta0_rad,
-            vr::INITIAL_LAMBDA0 => &mut i.lambda0,
-            vr::INITIAL_FUEL_FLOW => &mut i.fuel_flow_kg_per_s,
-            vr::INITIAL_ENGINE_TORQUE => &mut i.engine_torque_nm,
-            _ => return None,
-        })
-    }
-
-    /// Value of a Real parameter; `None` if `vr` is not one.
-    #[must_use]
-    pub fn get_real(&self, vr: u32) -> Option<f64> {
-        let mut copy = *self;
-        copy.real_mut(vr).map(|x| *x)
-    }
-
-    /// Sets a Real parameter after checking its value; `Ok(false)` if `vr` is not a parameter.
-    pub fn set_real(&mut self, vr: u32, value: f64) -> Result<bool, ModelError> {
-        let Some(slot) = self.real_mut(vr) else {
-            return Ok(false);
-        };
+    /// Checks a Real parameter's value before it is set (every Real parameter names its field
+    /// in the table): finite; positive for the weight, the sub-step and the trim radius; a
+    /// non-negative airspeed.
+    ///
+    /// # Errors
+    /// The refusal, naming the parameter; nothing changes.
+    pub fn check_real(vr: u32, value: f64) -> Result<(), ModelError> {
         if !value.is_finite() {
             return Err(ModelError::Error(format!(
                 "{} = {value} refused: not finite",
@@ -251,8 +182,7 @@ impl Parameters {
                 "trim.airspeed = {value} refused: must not be negative"
             )));
         }
-        *slot = value;
-        Ok(true)
+        Ok(())
     }
 
     /// Sets `rotor.blade`; a value that names no blade is refused with the accepted values and
@@ -392,38 +322,20 @@ impl InputValues {
             radius_m: start::ROTOR_RADIUS,
         }
     }
+}
 
-    fn real_mut(&mut self, vr: u32) -> Option<&mut f64> {
-        Some(match vr {
-            vr::STICK_LATERAL => &mut self.sticks.lateral,
-            vr::STICK_LONGITUDINAL => &mut self.sticks.longitudinal,
-            vr::STICK_COLLECTIVE => &mut self.sticks.collective,
-            vr::PEDAL => &mut self.sticks.pedal,
-            vr::THROTTLE => &mut self.sticks.throttle,
-            vr::ROTOR_RADIUS => &mut self.radius_m,
-            _ => return None,
-        })
-    }
-
-    #[must_use]
-    pub fn get_real(&self, vr: u32) -> Option<f64> {
-        let mut copy = *self;
-        copy.real_mut(vr).map(|x| *x)
-    }
-
-    /// Sets an input; a NaN or infinite value is refused and nothing changes.
-    /// `Ok(false)` if `vr` is not an input.
-    pub fn set_real(&mut self, vr: u32, value: f64) -> Result<bool, ModelError> {
-        let Some(slot) = self.real_mut(vr) else {
-            return Ok(false);
-        };
-        if !value.is_finite() {
-            return Err(ModelError::Error(format!(
-                "input {} = {value} refused: not finite (state unchanged)",
-                crate::name_of(vr)
-            )));
-        }
-        *slot = value;
-        Ok(true)
+/// Checks an input's value (a stick, the radius, the wind) before it is set: a NaN or infinite
+/// value is refused and nothing changes.
+///
+/// # Errors
+/// The refusal, naming the input.
+pub fn check_input(vr: u32, value: f64) -> Result<(), ModelError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(ModelError::Error(format!(
+            "input {} = {value} refused: not finite (state unchanged)",
+            crate::name_of(vr)
+        )))
     }
 }
