@@ -77,8 +77,50 @@ pub fn rust_source(md: &ModelDescription, origin: &str) -> String {
         }
     }
     let _ = writeln!(s, "}}");
+    start_lookups(&mut s, md);
     field_accessors(&mut s, md);
     s
+}
+
+/// `start_real(vr)`, `start_integer(vr)`, `start_boolean(vr)`: a variable's start value by value
+/// reference, for a model that fills its fields from the table in a loop.
+fn start_lookups(s: &mut String, md: &ModelDescription) {
+    for (what, rust, pick) in [
+        (
+            "real",
+            "f64",
+            (|v: &Value| matches!(v, Value::Real(_))) as fn(&Value) -> bool,
+        ),
+        ("integer", "i32", |v: &Value| matches!(v, Value::Integer(_))),
+        ("boolean", "bool", |v: &Value| {
+            matches!(v, Value::Boolean(_))
+        }),
+    ] {
+        let _ = writeln!(
+            s,
+            "/// The start value of the {what} variable with value reference `vr`, if it has one."
+        );
+        let _ = writeln!(s, "#[allow(dead_code)]");
+        let _ = writeln!(s, "pub fn start_{what}(vr: u32) -> Option<{rust}> {{");
+        let consts: Vec<String> = md
+            .variables
+            .iter()
+            .filter(|v| v.start.as_ref().is_some_and(pick))
+            .map(|v| const_ident(&v.name))
+            .collect();
+        if consts.is_empty() {
+            let _ = writeln!(s, "    let _ = vr;");
+            let _ = writeln!(s, "    None");
+        } else {
+            let _ = writeln!(s, "    Some(match vr {{");
+            for c in &consts {
+                let _ = writeln!(s, "        vr::{c} => start::{c},");
+            }
+            let _ = writeln!(s, "        _ => return None,");
+            let _ = writeln!(s, "    }})");
+        }
+        let _ = writeln!(s, "}}");
+    }
 }
 
 /// `field_accessors!(Model)`: for every variable whose table entry names a `field`, the Real /

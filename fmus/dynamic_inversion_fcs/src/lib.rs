@@ -277,59 +277,53 @@ impl Model for DynamicInversionFcs {
     const VARIABLES: &'static [Variable] = VARIABLES;
 
     fn instantiate(ctx: &InstanceContext, _log: &Logger) -> Result<Self, ModelError> {
-        let (settings, inputs) = variables::start_values();
-        Ok(Self {
-            settings,
-            inputs,
-            trim_state_given: [false; 9],
-            resource_dir: ctx.resource_dir.clone(),
-            running: None,
-        })
+        Ok(Self::at_start_values(ctx.resource_dir.clone()))
     }
 
     fn get_real(&self, r: u32) -> Result<f64, ModelError> {
-        if let Some(x) = variables::parameter(&self.settings, r) {
+        if let Some(x) = self.real_field(r) {
             return Ok(x);
-        }
-        let mut i = self.inputs;
-        if let Some(x) = variables::input_mut(&mut i, r) {
-            return Ok(*x);
         }
         output_real(&self.output(), r)
             .ok_or_else(|| format!("no Real variable with value reference {r}").into())
     }
 
     fn set_real(&mut self, r: u32, value: f64, log: &Logger) -> Result<(), ModelError> {
-        let name = VARIABLES.iter().find(|v| v.vr == r).map_or("?", |v| v.name);
+        let name = name_of(r);
         let value = finite(name, value)?;
-        if let Some(x) = variables::input_mut(&mut self.inputs, r) {
-            *x = value;
+        let input = VARIABLES
+            .iter()
+            .any(|v| v.vr == r && v.causality == fmi2::Causality::Input);
+        let place = self
+            .real_field_mut(r)
+            .ok_or_else(|| format!("Real value reference {r} cannot be set"))?;
+        let old = std::mem::replace(place, value);
+        if input {
             if let Some(k) = TRIM_STATE_INPUTS.iter().position(|&t| t == r) {
                 self.trim_state_given[k] = true;
             }
             return Ok(());
         }
-        let mut next = self.settings.clone();
-        let Some(x) = variables::parameter_mut(&mut next, r) else {
-            return Err(format!("Real value reference {r} cannot be set").into());
-        };
-        *x = value;
         if let Some(run) = &mut self.running {
             // Tunable while running: validated as a whole, refused (and nothing changed) if the
             // new set is unusable.
-            run.controller
-                .set_tuning(next.gains, next.options)
-                .map_err(error)?;
+            let s = &self.settings;
+            if let Err(e) = run.controller.set_tuning(s.gains, s.options) {
+                if let Some(p) = self.real_field_mut(r) {
+                    *p = old;
+                }
+                return Err(error(e));
+            }
             log.debug(&format!("{name} = {value} applied from the next step"));
         }
-        self.settings = next;
         Ok(())
     }
 
     fn get_integer(&self, r: u32) -> Result<i32, ModelError> {
+        if let Some(x) = self.integer_field(r) {
+            return Ok(x);
+        }
         match r {
-            vr::HEAVE_COMPENSATOR => Ok(self.settings.heave_compensator),
-            vr::MODEL_INVERSION => Ok(self.settings.model_inversion),
             vr::HEALTH_CODE => Ok(self.health_code() as i32),
             other => Err(format!("no Integer variable with value reference {other}").into()),
         }
@@ -339,23 +333,25 @@ impl Model for DynamicInversionFcs {
         match r {
             vr::HEAVE_COMPENSATOR => {
                 HeaveCompensator::try_from(value).map_err(error)?;
-                self.settings.heave_compensator = value;
-                Ok(())
             }
             vr::MODEL_INVERSION => {
                 ModelChoice::try_from(value)?;
-                self.settings.model_inversion = value;
-                Ok(())
             }
-            other => Err(format!("Integer value reference {other} cannot be set").into()),
+            _ => {}
         }
+        let place = self
+            .integer_field_mut(r)
+            .ok_or_else(|| format!("Integer value reference {r} cannot be set"))?;
+        *place = value;
+        Ok(())
     }
 
     fn get_boolean(&self, r: u32) -> Result<bool, ModelError> {
+        if let Some(b) = self.boolean_field(r) {
+            return Ok(b);
+        }
         let o = self.output();
         Ok(match r {
-            vr::OUTER_LOOP_ENABLED => self.settings.options.outer_loop,
-            vr::ANTI_WINDUP_ENABLED => self.settings.options.anti_windup,
             vr::SATURATED_LATERAL => o.saturated.lateral,
             vr::SATURATED_LONGITUDINAL => o.saturated.longitudinal,
             vr::SATURATED_COLLECTIVE => o.saturated.collective,
@@ -367,11 +363,10 @@ impl Model for DynamicInversionFcs {
     }
 
     fn set_boolean(&mut self, r: u32, value: bool, _log: &Logger) -> Result<(), ModelError> {
-        match r {
-            vr::OUTER_LOOP_ENABLED => self.settings.options.outer_loop = value,
-            vr::ANTI_WINDUP_ENABLED => self.settings.options.anti_windup = value,
-            other => return Err(format!("Boolean value reference {other} cannot be set").into()),
-        }
+        let place = self
+            .boolean_field_mut(r)
+            .ok_or_else(|| format!("Boolean value reference {r} cannot be set"))?;
+        *place = value;
         Ok(())
     }
 
@@ -489,4 +484,5 @@ impl Model for DynamicInversionFcs {
     }
 }
 
+field_accessors!(DynamicInversionFcs);
 fmi2::export_fmu!(DynamicInversionFcs);

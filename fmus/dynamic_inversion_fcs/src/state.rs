@@ -13,7 +13,7 @@ use fcs::{
 };
 use fmi2::payload::{PayloadError, PayloadReader, PayloadWriter};
 
-use crate::variables::{input_mut, parameter, parameter_mut, real_writables, start_values};
+use crate::variables::real_writables;
 use crate::{build_controller, DynamicInversionFcs, Running, Settings};
 
 const VERSION: u8 = 3;
@@ -79,12 +79,8 @@ fn signals_from(v: &[f64; N_SIGNALS]) -> Signals {
 pub(crate) fn encode(m: &DynamicInversionFcs) -> Vec<u8> {
     let mut w = PayloadWriter::with_capacity(1024);
     w.u8(VERSION);
-    let mut i = m.inputs;
     for r in real_writables() {
-        let x = parameter(&m.settings, r)
-            .or_else(|| input_mut(&mut i, r).map(|x| *x))
-            .unwrap_or(f64::NAN);
-        w.f64(x);
+        w.f64(m.real_field(r).unwrap_or(f64::NAN));
     }
     w.i32(m.settings.heave_compensator);
     w.i32(m.settings.model_inversion);
@@ -134,15 +130,14 @@ pub(crate) fn decode(bytes: &[u8]) -> Result<Decoded, StateError> {
     if version != VERSION {
         return Err(StateError::Version(version));
     }
-    let (mut s, mut i) = start_values();
+    let mut at = DynamicInversionFcs::at_start_values(None);
     for vr in real_writables() {
         let x = r.f64()?;
-        if let Some(p) = parameter_mut(&mut s, vr) {
-            *p = x;
-        } else if let Some(p) = input_mut(&mut i, vr) {
+        if let Some(p) = at.real_field_mut(vr) {
             *p = x;
         }
     }
+    let (mut s, i) = (at.settings, at.inputs);
     s.heave_compensator = r.i32()?;
     fcs::HeaveCompensator::try_from(s.heave_compensator)?;
     s.model_inversion = r.i32()?;
