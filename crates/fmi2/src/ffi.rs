@@ -715,6 +715,30 @@ fn unsupported_kind<M: Model>(inst: &Instance<M>, f: Function, kind: fmi2StatusK
     fmi2Status::Discard
 }
 
+/// A status query: `value` checked, then written with what `known` answers for `kind`, or
+/// fmi2Discard for a kind the layer does not provide.
+unsafe fn status_query<M: Model, T>(
+    c: fmi2Component,
+    f: Function,
+    kind: fmi2StatusKind,
+    value: *mut T,
+    known: impl FnOnce(&Instance<M>, fmi2StatusKind) -> Option<T>,
+) -> fmi2Status {
+    with_instance::<M>(c, f, |inst| {
+        if value.is_null() {
+            return inst.refuse(f, "value is NULL");
+        }
+        match known(inst, kind) {
+            Some(v) => {
+                // SAFETY: non-NULL pointer to the master's variable.
+                unsafe { *value = v };
+                fmi2Status::Ok
+            }
+            None => unsupported_kind(inst, f, kind),
+        }
+    })
+}
+
 /// `fmi2GetStatus`: fmi2Discard for every kind (its kinds concern pending steps, and steps never
 /// return fmi2Pending).
 pub unsafe fn get_status<M: Model>(
@@ -722,13 +746,7 @@ pub unsafe fn get_status<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    let f = Function::GetStatus;
-    with_instance::<M>(c, f, |inst| {
-        if value.is_null() {
-            return inst.refuse(f, "value is NULL");
-        }
-        unsupported_kind(inst, f, kind)
-    })
+    status_query::<M, _>(c, Function::GetStatus, kind, value, |_, _| None)
 }
 
 /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime`, s, the time a discarded step stopped at (the
@@ -738,18 +756,8 @@ pub unsafe fn get_real_status<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    let f = Function::GetRealStatus;
-    with_instance::<M>(c, f, |inst| {
-        if value.is_null() {
-            return inst.refuse(f, "value is NULL");
-        }
-        if kind == FMI2_LAST_SUCCESSFUL_TIME {
-            // SAFETY: non-NULL pointer to the master's variable.
-            unsafe { *value = inst.last_successful_time };
-            fmi2Status::Ok
-        } else {
-            unsupported_kind(inst, f, kind)
-        }
+    status_query::<M, _>(c, Function::GetRealStatus, kind, value, |inst, k| {
+        (k == FMI2_LAST_SUCCESSFUL_TIME).then_some(inst.last_successful_time)
     })
 }
 
@@ -759,13 +767,7 @@ pub unsafe fn get_integer_status<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    let f = Function::GetIntegerStatus;
-    with_instance::<M>(c, f, |inst| {
-        if value.is_null() {
-            return inst.refuse(f, "value is NULL");
-        }
-        unsupported_kind(inst, f, kind)
-    })
+    status_query::<M, _>(c, Function::GetIntegerStatus, kind, value, |_, _| None)
 }
 
 /// `fmi2GetBooleanStatus`: `fmi2Terminated`, true when the model asked the master to stop; other
@@ -775,24 +777,12 @@ pub unsafe fn get_boolean_status<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    let f = Function::GetBooleanStatus;
-    with_instance::<M>(c, f, |inst| {
-        if value.is_null() {
-            return inst.refuse(f, "value is NULL");
-        }
-        if kind == FMI2_TERMINATED {
-            // SAFETY: non-NULL pointer to the master's variable.
-            unsafe {
-                *value = if inst.terminated {
-                    FMI2_TRUE
-                } else {
-                    FMI2_FALSE
-                }
-            };
-            fmi2Status::Ok
+    status_query::<M, _>(c, Function::GetBooleanStatus, kind, value, |inst, k| {
+        (k == FMI2_TERMINATED).then_some(if inst.terminated {
+            FMI2_TRUE
         } else {
-            unsupported_kind(inst, f, kind)
-        }
+            FMI2_FALSE
+        })
     })
 }
 
@@ -802,11 +792,5 @@ pub unsafe fn get_string_status<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    let f = Function::GetStringStatus;
-    with_instance::<M>(c, f, |inst| {
-        if value.is_null() {
-            return inst.refuse(f, "value is NULL");
-        }
-        unsupported_kind(inst, f, kind)
-    })
+    status_query::<M, _>(c, Function::GetStringStatus, kind, value, |_, _| None)
 }

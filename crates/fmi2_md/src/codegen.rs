@@ -189,6 +189,27 @@ fn accessor_methods(s: &mut String, md: &ModelDescription) {
         );
         write_match(s, &fields, "&mut self.");
         let _ = writeln!(s, "            }}");
+        let _ = writeln!(
+            s,
+            "            /// Writes the {} variable `vr` through its field; an error if it names none.",
+            ty.as_str()
+        );
+        let _ = writeln!(
+            s,
+            "            pub(crate) fn write_{what}(&mut self, vr: u32, value: {rust}) -> Result<(), fmi2::ModelError> {{"
+        );
+        let _ = writeln!(s, "                match self.{what}_field_mut(vr) {{");
+        let _ = writeln!(s, "                    Some(place) => {{");
+        let _ = writeln!(s, "                        *place = value;");
+        let _ = writeln!(s, "                        Ok(())");
+        let _ = writeln!(s, "                    }}");
+        let _ = writeln!(
+            s,
+            "                    None => Err(fmi2::ModelError::Error(format!(\"{} value reference {{vr}} cannot be set\"))),",
+            ty.as_str()
+        );
+        let _ = writeln!(s, "                }}");
+        let _ = writeln!(s, "            }}");
     }
 }
 

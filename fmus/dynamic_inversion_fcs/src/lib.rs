@@ -339,11 +339,7 @@ impl Model for DynamicInversionFcs {
             }
             _ => {}
         }
-        let place = self
-            .integer_field_mut(r)
-            .ok_or_else(|| format!("Integer value reference {r} cannot be set"))?;
-        *place = value;
-        Ok(())
+        self.write_integer(r, value)
     }
 
     fn get_boolean(&self, r: u32) -> Result<bool, ModelError> {
@@ -363,11 +359,7 @@ impl Model for DynamicInversionFcs {
     }
 
     fn set_boolean(&mut self, r: u32, value: bool, _log: &Logger) -> Result<(), ModelError> {
-        let place = self
-            .boolean_field_mut(r)
-            .ok_or_else(|| format!("Boolean value reference {r} cannot be set"))?;
-        *place = value;
-        Ok(())
+        self.write_boolean(r, value)
     }
 
     fn get_string(&self, r: u32) -> Result<String, ModelError> {

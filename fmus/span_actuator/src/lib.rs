@@ -180,11 +180,7 @@ impl Model for SpanActuator {
                     .map_err(|e| ModelError::Error(e.to_string()))?;
             }
         }
-        let place = self
-            .real_field_mut(vr)
-            .ok_or_else(|| format!("Real value reference {vr} cannot be set"))?;
-        *place = value;
-        Ok(())
+        self.write_real(vr, value)
     }
 
     fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
@@ -196,11 +192,7 @@ impl Model for SpanActuator {
         if vr == vr::PROFILE_SHAPE {
             Shape::try_from(value).map_err(|e| ModelError::Error(e.to_string()))?;
         }
-        let place = self
-            .integer_field_mut(vr)
-            .ok_or_else(|| format!("Integer value reference {vr} cannot be set"))?;
-        *place = value;
-        Ok(())
+        self.write_integer(vr, value)
     }
 
     fn get_boolean(&self, vr: u32) -> Result<bool, ModelError> {
@@ -209,11 +201,7 @@ impl Model for SpanActuator {
     }
 
     fn set_boolean(&mut self, vr: u32, value: bool, _log: &Logger) -> Result<(), ModelError> {
-        let place = self
-            .boolean_field_mut(vr)
-            .ok_or_else(|| format!("Boolean value reference {vr} cannot be set"))?;
-        *place = value;
-        Ok(())
+        self.write_boolean(vr, value)
     }
 
     fn setup_experiment(

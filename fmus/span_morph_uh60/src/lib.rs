@@ -196,11 +196,7 @@ impl<R: Plant> Model for Uh60Fmu<R> {
         } else {
             Parameters::check_real(vr, value)?;
         }
-        let place = self
-            .real_field_mut(vr)
-            .ok_or_else(|| format!("Real value reference {vr} cannot be set"))?;
-        *place = value;
-        Ok(())
+        self.write_real(vr, value)
     }
 
     fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
@@ -231,11 +227,7 @@ impl<R: Plant> Model for Uh60Fmu<R> {
     }
 
     fn set_boolean(&mut self, vr: u32, value: bool, _log: &Logger) -> Result<(), ModelError> {
-        let place = self
-            .boolean_field_mut(vr)
-            .ok_or_else(|| format!("Boolean value reference {vr} cannot be set"))?;
-        *place = value;
-        Ok(())
+        self.write_boolean(vr, value)
     }
 
     fn setup_experiment(

@@ -122,11 +122,7 @@ impl Model for Turbulence {
         } else {
             Settings::check_real(vr, value)?;
         }
-        let place = self
-            .real_field_mut(vr)
-            .ok_or_else(|| format!("Real value reference {vr} cannot be set"))?;
-        *place = value;
-        Ok(())
+        self.write_real(vr, value)
     }
 
     fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
@@ -136,11 +132,7 @@ impl Model for Turbulence {
 
     fn set_integer(&mut self, vr: u32, value: i32, _log: &Logger) -> Result<(), ModelError> {
         Settings::check_integer(vr, value)?;
-        let place = self
-            .integer_field_mut(vr)
-            .ok_or_else(|| format!("Integer value reference {vr} cannot be set"))?;
-        *place = value;
-        Ok(())
+        self.write_integer(vr, value)
     }
 
     fn exit_initialization(&mut self, log: &Logger) -> Result<(), ModelError> {
