@@ -1,5 +1,7 @@
-"""Property-based misuse: random sequences of FMI 2.0 calls with random arguments (Hypothesis),
-played on every packed FMU in a child process (`harness/fmi_sequences.py`). Whatever the order
+"""Property-based misuse: random sequences of FMI calls with random arguments (Hypothesis),
+played on every packed FMU in a child process (`harness/fmi_sequences.py`), through FMI 2.0 and
+through FMI 3.0 (the `dist/fmi3/` archive; `setup` then keeps the times for
+fmi3EnterInitializationMode). Whatever the order
 and the arguments, the library never crashes (the child answers every sequence), every status is
 one of OK, Warning, Discard, Error (never Fatal: a reset always rebuilds the model), and every
 Discard or Error is explained by a log line of at least that severity while the master keeps the
@@ -18,6 +20,7 @@ import math
 import os
 import subprocess
 import sys
+import zipfile
 from pathlib import Path
 
 import pytest
@@ -40,16 +43,19 @@ def _json_float(x: float) -> float | str:
 
 
 class Child:
-    """The player process of one FMU; restarted when a sequence kills it."""
+    """The player process of one FMU; restarted when a sequence kills it. With `fmi3_root` it
+    plays through the FMI 3.0 archive's binary."""
 
-    def __init__(self, root: Path):
+    def __init__(self, root: Path, fmi3_root: Path | None = None):
         self.root = root
+        self.fmi3_root = fmi3_root
         self.proc = None
 
     def play(self, sequence: list) -> list[dict] | None:
         if self.proc is None or self.proc.poll() is not None:
             env = dict(os.environ, PYTHONPATH=str(TESTS_DIR))
             cmd = [sys.executable, "-m", "harness.fmi_sequences", str(self.root)]
+            cmd += [str(self.fmi3_root)] if self.fmi3_root else []
             self.proc = subprocess.Popen(
                 cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, env=env
             )
@@ -139,12 +145,18 @@ def check(replies: list[dict] | None, sequence: list) -> None:
         errors_logged = _errors_stay_logged(call, status, errors_logged)
 
 
+@pytest.mark.parametrize("version", ["fmi2", "fmi3"])
 @pytest.mark.parametrize("fmu_path", dist_fmus(), ids=lambda p: p.stem)
 def test_random_call_sequences_never_crash_and_every_refusal_is_logged(
-    fmu_path: Path, tmp_path_factory: pytest.TempPathFactory
+    fmu_path: Path, version: str, tmp_path_factory: pytest.TempPathFactory
 ) -> None:
     fmu = unpack_fmu(fmu_path, tmp_path_factory.mktemp(fmu_path.stem))
-    child = Child(fmu.root)
+    fmi3_root = None
+    if version == "fmi3":
+        fmi3_root = tmp_path_factory.mktemp(f"{fmu_path.stem}3")
+        with zipfile.ZipFile(fmu_path.parent / "fmi3" / fmu_path.name) as z:
+            z.extractall(fmi3_root)
+    child = Child(fmu.root, fmi3_root)
     n = EXAMPLES.get(fmu.model_identifier, DEFAULT_EXAMPLES) * (4 if LONG else 1)
 
     @settings(

@@ -2,7 +2,8 @@
 property-based test (`test_fmi_sequences.py`): if a call crashes the library, only this process
 dies, and the test sees which sequence did it.
 
-`python -m harness.fmi_sequences <unpacked-fmu-dir>` reads one JSON sequence per line on stdin
+`python -m harness.fmi_sequences <unpacked-fmu-dir> [<unpacked-fmi3-fmu-dir>]` (the second: play
+through the FMI 3.0 archive's binary, `harness.fmi3`) reads one JSON sequence per line on stdin
 and answers one JSON line per sequence: per call its name, status and the records the FMU logged
 during it. A sequence is a list of `[name, args...]` (see `CALLS`); each runs on its own
 instance, freed with every FMU state it still holds when the sequence ends. FMU states are named
@@ -17,6 +18,7 @@ import sys
 from ctypes import c_void_p
 from pathlib import Path
 
+from harness import fmi3
 from harness.fmi2 import OK, Fmi2Library, Instance, read_unpacked
 
 
@@ -26,13 +28,23 @@ def _float(x):
 
 
 class Player:
-    def __init__(self, root: Path):
+    def __init__(self, root: Path, fmi3_root: Path | None = None):
         self.fmu = read_unpacked(root)
-        self.lib = Fmi2Library(self.fmu.so_path)
+        self.fmi3_root = fmi3_root
+        if fmi3_root is None:
+            self.lib = Fmi2Library(self.fmu.so_path)
+        else:
+            so = fmi3_root / "binaries" / "x86_64-linux" / f"{self.fmu.model_identifier}.so"
+            self.lib = fmi3.load(so)
+
+    def instance(self):
+        if self.fmi3_root is None:
+            return Instance(self.lib, self.fmu.guid, self.fmu.resource_uri, name="prop")
+        return fmi3.Instance(self.lib, self.fmu.guid, f"{self.fmi3_root / 'resources'}/", "prop")
 
     def play(self, sequence: list[list]) -> list[dict]:
-        inst = Instance(self.lib, self.fmu.guid, self.fmu.resource_uri, name="prop")
-        assert inst, "fmi2Instantiate returned NULL"
+        inst = self.instance()
+        assert inst, "the instantiation returned NULL"
         states: list[c_void_p] = []
         blobs: list[bytes] = []
         out = []
@@ -131,7 +143,7 @@ CALLS = (
 
 
 def main() -> int:
-    player = Player(Path(sys.argv[1]))
+    player = Player(Path(sys.argv[1]), Path(sys.argv[2]) if len(sys.argv) > 2 else None)
     for line in sys.stdin:
         print(json.dumps(player.play(json.loads(line))), flush=True)
     return 0
