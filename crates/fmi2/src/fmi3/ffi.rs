@@ -231,61 +231,82 @@ macro_rules! arrays {
     }};
 }
 
-/// `fmi3GetFloat64`: the model's Real variables, and `time` (value reference
-/// [`TIME_VALUE_REFERENCE`]) as the instance's current time.
-pub unsafe fn get_float64<M: Model>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    nvr: usize,
-    values: *mut fmi3Float64,
-    n_values: usize,
-) -> fmi3Status {
-    let f = Function::GetReal;
-    status(with_instance::<M>(instance, f, |inst| {
-        let (vrs, out) = arrays!(inst, f, vrs, nvr, values, n_values, slice_out);
-        let time = inst.time;
-        inst.get_values(f, VarType::Real, vrs, out, |m, r| {
-            if r == TIME_VALUE_REFERENCE {
-                Ok(time)
-            } else {
-                m.get_real(r)
-            }
-        })
-    }))
+/// One typed get and one typed set of FMI 3.0, each checking its arrays and forwarding to the
+/// instance with the model's accessor; the getter also sees the instance's time (for `time`).
+macro_rules! typed_access {
+    (
+        $(#[$get_doc:meta])* $get:ident, $get_f:ident,
+        $(#[$set_doc:meta])* $set:ident, $set_f:ident,
+        $ty:ident, $c:ty,
+        get: |$m:ident, $r:ident, $t:ident| $read:expr,
+        set: |$mm:ident, $rr:ident, $v:ident, $log:ident| $write:expr $(,)?
+    ) => {
+        $(#[$get_doc])*
+        pub unsafe fn $get<M: Model>(
+            instance: fmi3Instance,
+            vrs: *const fmi3ValueReference,
+            nvr: usize,
+            values: *mut $c,
+            n_values: usize,
+        ) -> fmi3Status {
+            let f = Function::$get_f;
+            status(with_instance::<M>(instance, f, |inst| {
+                let (vrs, out) = arrays!(inst, f, vrs, nvr, values, n_values, slice_out);
+                let $t = inst.time;
+                inst.get_values(f, VarType::$ty, vrs, out, |$m: &M, $r| $read)
+            }))
+        }
+
+        $(#[$set_doc])*
+        pub unsafe fn $set<M: Model>(
+            instance: fmi3Instance,
+            vrs: *const fmi3ValueReference,
+            nvr: usize,
+            values: *const $c,
+            n_values: usize,
+        ) -> fmi3Status {
+            let f = Function::$set_f;
+            status(with_instance::<M>(instance, f, |inst| {
+                let (vrs, values) = arrays!(inst, f, vrs, nvr, values, n_values, slice_in);
+                inst.set_values(f, VarType::$ty, vrs, values, |$mm: &mut M, $rr, $v, $log| {
+                    $write
+                })
+            }))
+        }
+    };
 }
 
-/// `fmi3GetInt32`.
-pub unsafe fn get_int32<M: Model>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    nvr: usize,
-    values: *mut fmi3Int32,
-    n_values: usize,
-) -> fmi3Status {
-    let f = Function::GetInteger;
-    status(with_instance::<M>(instance, f, |inst| {
-        let (vrs, out) = arrays!(inst, f, vrs, nvr, values, n_values, slice_out);
-        inst.get_values(f, VarType::Integer, vrs, out, |m, r| m.get_integer(r))
-    }))
-}
+typed_access!(
+    /// `fmi3GetFloat64`: the model's Real variables, and `time` (value reference
+    /// [`TIME_VALUE_REFERENCE`]) as the instance's current time.
+    get_float64, GetReal,
+    /// `fmi3SetFloat64`: the FMI 2.0 write rules (a refused write changes nothing); `time` is
+    /// never set.
+    set_float64, SetReal,
+    Real, fmi3Float64,
+    get: |m, r, t| if r == TIME_VALUE_REFERENCE { Ok(t) } else { m.get_real(r) },
+    set: |m, r, v, log| m.set_real(r, v, log),
+);
 
-/// `fmi3GetBoolean` (written as `fmi3True` / `fmi3False`).
-pub unsafe fn get_boolean<M: Model>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    nvr: usize,
-    values: *mut fmi3Boolean,
-    n_values: usize,
-) -> fmi3Status {
-    let f = Function::GetBoolean;
-    status(with_instance::<M>(instance, f, |inst| {
-        let (vrs, out) = arrays!(inst, f, vrs, nvr, values, n_values, slice_out);
-        inst.get_values(f, VarType::Boolean, vrs, out, |m, r| {
-            m.get_boolean(r)
-                .map(|b| if b { FMI3_TRUE } else { FMI3_FALSE })
-        })
-    }))
-}
+typed_access!(
+    /// `fmi3GetInt32`.
+    get_int32, GetInteger,
+    /// `fmi3SetInt32`.
+    set_int32, SetInteger,
+    Integer, fmi3Int32,
+    get: |m, r, _t| m.get_integer(r),
+    set: |m, r, v, log| m.set_integer(r, v, log),
+);
+
+typed_access!(
+    /// `fmi3GetBoolean` (written as `fmi3True` / `fmi3False`).
+    get_boolean, GetBoolean,
+    /// `fmi3SetBoolean` (any non-zero byte is true).
+    set_boolean, SetBoolean,
+    Boolean, fmi3Boolean,
+    get: |m, r, _t| m.get_boolean(r).map(|b| if b { FMI3_TRUE } else { FMI3_FALSE }),
+    set: |m, r, v, log| m.set_boolean(r, v != 0, log),
+);
 
 /// `fmi3GetString`: the strings stay valid until the instance's next fmi3GetString.
 pub unsafe fn get_string<M: Model>(
@@ -299,58 +320,6 @@ pub unsafe fn get_string<M: Model>(
     status(with_instance::<M>(instance, f, |inst| {
         let (vrs, out) = arrays!(inst, f, vrs, nvr, values, n_values, slice_out);
         inst.get_strings(vrs, out)
-    }))
-}
-
-/// `fmi3SetFloat64`: the FMI 2.0 write rules (a refused write changes nothing); `time` is never
-/// set.
-pub unsafe fn set_float64<M: Model>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    nvr: usize,
-    values: *const fmi3Float64,
-    n_values: usize,
-) -> fmi3Status {
-    let f = Function::SetReal;
-    status(with_instance::<M>(instance, f, |inst| {
-        let (vrs, values) = arrays!(inst, f, vrs, nvr, values, n_values, slice_in);
-        inst.set_values(f, VarType::Real, vrs, values, |m, r, v, log| {
-            m.set_real(r, v, log)
-        })
-    }))
-}
-
-/// `fmi3SetInt32`.
-pub unsafe fn set_int32<M: Model>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    nvr: usize,
-    values: *const fmi3Int32,
-    n_values: usize,
-) -> fmi3Status {
-    let f = Function::SetInteger;
-    status(with_instance::<M>(instance, f, |inst| {
-        let (vrs, values) = arrays!(inst, f, vrs, nvr, values, n_values, slice_in);
-        inst.set_values(f, VarType::Integer, vrs, values, |m, r, v, log| {
-            m.set_integer(r, v, log)
-        })
-    }))
-}
-
-/// `fmi3SetBoolean` (any non-zero byte is true).
-pub unsafe fn set_boolean<M: Model>(
-    instance: fmi3Instance,
-    vrs: *const fmi3ValueReference,
-    nvr: usize,
-    values: *const fmi3Boolean,
-    n_values: usize,
-) -> fmi3Status {
-    let f = Function::SetBoolean;
-    status(with_instance::<M>(instance, f, |inst| {
-        let (vrs, values) = arrays!(inst, f, vrs, nvr, values, n_values, slice_in);
-        inst.set_values(f, VarType::Boolean, vrs, values, |m, r, v, log| {
-            m.set_boolean(r, v != 0, log)
-        })
     }))
 }
 
