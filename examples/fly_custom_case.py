@@ -11,9 +11,10 @@ scheduled inversion holding ground speed, vertical speed and heading.
 
 Steps: (1) write the scenario TOML (or take yours: `--scenario FILE`; the keys are in
 docs/scenarios.md), (2) fly it with the runner's Python API `spanmorph_runner.cli.run_one`, the
-same call as `python -m spanmorph_runner run --scenario FILE`, which writes
-`<out>/<name>/signals.csv` (every signal, SI, units in the header), `summary.json` and the
-runner's figures, (3) read `signals.csv` with numpy, (4) plot altitude, rotor radius, attitudes
+same call as `python -m spanmorph_runner run --scenario FILE --csv`, which writes
+`<out>/<name>/signals.parquet` and, asked here, `signals.csv` (every signal, SI, units in the
+header), `summary.json` and the runner's figures, (3) read `signals.csv` with numpy (or
+`signals.parquet` with polars or pandas: the same columns), (4) plot altitude, rotor radius, attitudes
 and rotor speed into `<out>/<name>/custom_case.png`.
 """
 
@@ -63,7 +64,7 @@ seed = 3
 def fly(ssp: Path, scenario: Path, out: Path, stop_s: float | None) -> Path:
     """(2) The flight, as `run --scenario FILE`; returns its results folder."""
     s = cli.run_one(
-        ssp, str(scenario), out, stop_s=stop_s, make_figures=False, show_progress=True
+        ssp, str(scenario), out, stop_s=stop_s, make_figures=False, show_progress=True, csv=True
     )
     print("\n".join(summary.table_lines(s)))
     if s["status"] != "ok":

@@ -1,6 +1,6 @@
 """The stall edge of the retracted rotor (docs/controller.md, "The stall edge"): the level-flight
 trim's collective against airspeed from `spanmorph sweep --csv` files, and closed-loop flights
-from the runner's `signals.csv`: the thrust coefficient against the blade collective (the peak
+from the runner's `signals.parquet`: the thrust coefficient against the blade collective (the peak
 and what lies past it), altitude and collective, power and rotor speed against time.
 
 The figure of docs/figures/stall_edge_60kt.png (`spanmorph` is
@@ -16,9 +16,9 @@ spanmorph_runner`):
     .venv/bin/python python/plots/stall_edge.py --png docs/figures/stall_edge_60kt.png \\
         --sweep "22.8 ft, 20,000 lb=s20.csv" --sweep "22.8 ft, 18,300 lb=s18.csv" \\
         --sweep "26.8 ft, 20,000 lb=b20.csv" \\
-        --flight "20,000 lb, 30 s=R/a/signals.csv" --morph-end 60 \\
-        --flight "20,000 lb, 60 s=R/b/signals.csv" --morph-end 90 \\
-        --flight "18,300 lb, 30 s=R/c/signals.csv" --morph-end 60
+        --flight "20,000 lb, 30 s=R/a/signals.parquet" --morph-end 60 \\
+        --flight "20,000 lb, 60 s=R/b/signals.parquet" --morph-end 90 \\
+        --flight "18,300 lb, 30 s=R/c/signals.parquet" --morph-end 60
 """
 
 from __future__ import annotations
@@ -55,7 +55,8 @@ def labelled(text: str) -> tuple[str, Path]:
 
 
 def read_flight(path: Path) -> dict[str, np.ndarray]:
-    df = pl.read_csv(path)
+    """A flight's signals.parquet (or signals.csv) as columns by name."""
+    df = pl.read_parquet(path) if path.suffix == ".parquet" else pl.read_csv(path)
     return {c.split(" [")[0]: df[c].to_numpy() for c in df.columns}
 
 

@@ -199,6 +199,7 @@ def run_one(
     overrides: dict | None = None,
     name: str | None = None,
     from_ssp: bool = False,
+    csv: bool = False,
 ) -> dict:
     """Fly one scenario into out_root/<name>/ and return its summary (`status` "ok", or
     "failed" with the departure or the refused step). Everything is written into a temporary
@@ -213,7 +214,7 @@ def run_one(
         plan = make_plan(system, req, work)
         out = out_root / plan.name
         try:
-            s = _fly_into(plan, work, stage, stop_s, step_s, make_figures, show_progress)
+            s = _fly_into(plan, work, stage, stop_s, step_s, make_figures, show_progress, csv)
         except BaseException:
             staging.remove_stale(out)
             raise
@@ -229,9 +230,10 @@ def _fly_into(
     step_s: float,
     make_figures: bool,
     show_progress: bool,
+    csv: bool = False,
 ) -> dict:
-    """The flight of `plan` and its files (CSV, figures, summary.json, written last) in
-    `stage`; the summary."""
+    """The flight of `plan` and its files (signals.parquet, signals.csv with `csv`, figures,
+    summary.json, written last) in `stage`; the summary."""
     sc = plan.scenario
     stop_s = plan.duration_s if stop_s is None else stop_s
     check_steps(stop_s, step_s)
@@ -261,8 +263,8 @@ def _fly_into(
     s["step_s"] = step_s
     s["wall_s"] = {"stepping": run.wall_s, "initialisation": run.init_wall_s, "run": t_sim}
     t1 = time.perf_counter()
-    output.write_csv(run, stage / "signals.csv")
-    s["wall_s"]["csv"] = time.perf_counter() - t1
+    output.write_signals(run, stage, csv=csv)
+    s["wall_s"]["signals"] = time.perf_counter() - t1
     if make_figures:
         t2 = time.perf_counter()
         failed = " FAILED" if run.stop is not None else ""
@@ -398,7 +400,7 @@ def _print_summary(s: dict, out: Path) -> None:
     w = s["wall_s"]
     print(
         f"  wall: {w['run']:.2f} s run ({w['stepping']:.2f} s stepping), "
-        f"{w['csv']:.2f} s CSV, {w.get('figures', 0.0):.2f} s figures"
+        f"{w['signals']:.2f} s signals, {w.get('figures', 0.0):.2f} s figures"
     )
     print(f"  results: {out / s['scenario']}/")
     if s["status"] == "failed":
@@ -452,7 +454,7 @@ def _cmd_run(a) -> int:
     staging.writable_dir(a.out)
     show = sys.stderr.isatty() or a.progress
     args = (a.out, a.stop, a.step, not a.no_figures)
-    extra = {"overrides": overrides, "name": a.name, "from_ssp": a.from_ssp}
+    extra = {"overrides": overrides, "name": a.name, "from_ssp": a.from_ssp, "csv": a.csv}
     results: dict[str, dict] = {}
     errors = 0
     if len(tokens) == 1 or a.jobs == 1:
@@ -619,6 +621,11 @@ def main(argv: list[str] | None = None) -> int:
         help="processes for several scenarios",
     )
     r.add_argument("--no-figures", action="store_true")
+    r.add_argument(
+        "--csv",
+        action="store_true",
+        help="also write signals.csv (every signal as text) beside signals.parquet",
+    )
     r.add_argument("--progress", action="store_true", help="progress bar even when not a terminal")
     _add_scenario_flags(r)
     r.set_defaults(func=_cmd_run)

@@ -1,6 +1,6 @@
-"""docs/results.md from results/<scenario>/summary.json and signals.csv: the numbers of every
-scenario, the cross-run figures, and each expectation of the scenario spec checked against the runs
-(agreements and disagreements alike)."""
+"""docs/results.md from results/<scenario>/summary.json and its signals (Parquet or CSV): the
+numbers of every scenario, the cross-run figures, and each expectation of the scenario spec
+checked against the runs (agreements and disagreements alike)."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ import numpy as np
 
 from spanmorph_runner import figures
 from spanmorph_runner.eigen import NOMINAL_RADIUS_FT
-from spanmorph_runner.output import read_csv
+from spanmorph_runner.output import read_signals
 from spanmorph_runner.units import DEG_PER_RAD
 
 # Scenarios whose per-run figures are copied beside the report (the others stay in results/).
@@ -162,7 +162,7 @@ def missing(results: Path, runs: dict[str, dict], expected: list[str]) -> list[s
 
 
 def _series(results: Path, name: str, columns: list[str]) -> dict[str, np.ndarray]:
-    header, data = read_csv(results / name / "signals.csv")
+    header, data = read_signals(results / name)
     idx = {h.split(" [")[0]: i for i, h in enumerate(header)}
     return {c: data[:, idx[c]] for c in ["time"] + columns}
 

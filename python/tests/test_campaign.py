@@ -165,13 +165,11 @@ def test_a_row_holds_the_numbers_of_a_direct_run_of_the_same_flight(six, tmp_pat
     assert r["final_altitude_error_ft"] == s["final_altitude_error_ft"]
     assert r["worst_heading_error_deg"] == s["worst_heading_error_deg"]
     assert r["worst_rotor_speed_pct"] == s["rpm_excursion"]["max_abs_percent"]
-    # --signals: the flight's signals file holds its signals.csv, every column to the bit.
+    # --signals: the flight's signals file holds run's signals.parquet, every column to the bit.
     signals = pl.read_parquet(out / "signals" / f"{r['run_id']}.parquet")
-    with open(tmp_path / s["scenario"] / "signals.csv") as f:
-        header = f.readline().rstrip("\n").split(",")
-    csv = np.loadtxt(tmp_path / s["scenario"] / "signals.csv", delimiter=",", skiprows=1)
-    assert signals.columns == header
-    assert np.array_equal(signals.to_numpy(), csv)
+    direct = pl.read_parquet(tmp_path / s["scenario"] / "signals.parquet")
+    assert signals.columns == direct.columns
+    assert np.array_equal(signals.to_numpy(), direct.to_numpy())
 
 
 def test_signals_are_written_for_the_flights_flown_only(six) -> None:

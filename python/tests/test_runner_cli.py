@@ -8,7 +8,10 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
+
+from spanmorph_runner import output
 
 PYTHON_DIR = Path(__file__).resolve().parents[1]
 ROOT = PYTHON_DIR.parent
@@ -46,7 +49,9 @@ def short_run(
     ssp: Path, tmp_path_factory: pytest.TempPathFactory
 ) -> tuple[Path, subprocess.CompletedProcess]:
     out = tmp_path_factory.mktemp("results")
-    proc = runner("--out", str(out), "run", "cruise40-retract", "--stop", "2", "--progress")
+    proc = runner(
+        "--out", str(out), "run", "cruise40-retract", "--stop", "2", "--progress", "--csv"
+    )  # fmt: skip
     assert proc.returncode == 0, proc.stderr
     return out / "cruise40-retract", proc
 
@@ -87,6 +92,20 @@ def test_csv_has_every_signal_with_units(short_run) -> None:
     last = [float(x) for x in lines[-1].split(",")]
     assert last[0] == pytest.approx(2.0, abs=1e-12)
     assert len(last) == len(header)
+
+
+def test_parquet_holds_the_csv_signals_to_the_bit(short_run) -> None:
+    """signals.parquet (always written) and signals.csv (`--csv`): the same columns, the same
+    doubles (the CSV's shortest round-trip decimals read back to the Parquet's bits)."""
+    folder, _ = short_run
+    header, data = output.read_signals(folder / "signals.parquet")
+    csv_header, csv = output.read_csv(folder / "signals.csv")
+    assert header == csv_header
+    assert data.shape == csv.shape == (201, len(header))
+    same = (data.view(np.uint64) == csv.view(np.uint64)) | ((data == 0) & (csv == 0))
+    assert same.all()
+    # Smaller than the text, as the point of the default (measured: about a quarter).
+    assert (folder / "signals.parquet").stat().st_size < (folder / "signals.csv").stat().st_size
 
 
 def test_png_figures_written(short_run) -> None:
@@ -157,4 +176,4 @@ def test_relative_out_folder(ssp: Path, tmp_path: Path) -> None:
         cwd=tmp_path,
     )
     assert proc.returncode == 0, proc.stderr
-    assert (tmp_path / "rel" / "cruise40-extend" / "signals.csv").is_file()
+    assert (tmp_path / "rel" / "cruise40-extend" / "signals.parquet").is_file()

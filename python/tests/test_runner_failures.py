@@ -18,7 +18,7 @@ from pathlib import Path
 
 import pytest
 
-from spanmorph_runner import cli
+from spanmorph_runner import cli, output
 
 PYTHON_DIR = Path(__file__).resolve().parents[1]
 ROOT = PYTHON_DIR.parent
@@ -66,10 +66,10 @@ def assert_failed(proc, folder: Path, cause: str) -> dict:
     s = json.loads((folder / "summary.json").read_text())
     assert s["status"] == "failed" and s["failure"]["cause"] == "departure"
     assert s["failure"]["reason"].startswith(cause)
-    # The flight stopped at the departure: the CSV holds what was flown, to that time.
-    rows = (folder / "signals.csv").read_text().splitlines()
+    # The flight stopped at the departure: the signals hold what was flown, to that time.
+    _, rows = output.read_signals(folder)
     assert s["stop_s"] == pytest.approx(s["failure"]["time_s"])
-    assert len(rows) == 1 + round(s["stop_s"] / 0.01) + 1
+    assert len(rows) == round(s["stop_s"] / 0.01) + 1
     return s
 
 

@@ -14,7 +14,6 @@ the flight comes to is its status: "ok", "departed" (a departure bound stopped i
 
 from __future__ import annotations
 
-import io
 import os
 import tempfile
 import threading
@@ -23,7 +22,7 @@ from pathlib import Path
 
 from distributed.diagnostics.plugin import WorkerPlugin
 
-from spanmorph_runner import cosim, flight_plan, summary
+from spanmorph_runner import cosim, flight_plan, output, summary
 from spanmorph_runner.scenario_file import ScenarioError
 from spanmorph_runner.ssp import SspError, read_ssp
 
@@ -129,15 +128,9 @@ SIGNALS = "signals_parquet"
 
 
 def signals_parquet(run: cosim.RunResult) -> bytes:
-    """Every recorded signal of a flight as Parquet (zstd): the columns and units of its
-    signals.csv (`time [s]`, `vehicle.altitude [m]`, ...), SI, every bit kept."""
-    import polars as pl
-
-    header = ["time [s]"] + [f"{c.name} [{c.unit or '1'}]" for c in run.columns]
-    columns = [run.time_s, *run.values.T]
-    buf = io.BytesIO()
-    pl.DataFrame(dict(zip(header, columns, strict=True))).write_parquet(buf, compression="zstd")
-    return buf.getvalue()
+    """Every recorded signal of a flight as Parquet (zstd): the file `run` writes,
+    signals.parquet (`time [s]`, `vehicle.altitude [m]`, ...), SI, every bit kept."""
+    return output.signals_parquet(run)
 
 
 def _worker_address() -> str | None:
