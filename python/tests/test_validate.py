@@ -1,4 +1,5 @@
-"""Every packed FMU passes the two independent checkers without a single message."""
+"""Every packed FMU, FMI 2.0 and FMI 3.0 (`dist/fmi3/`), passes the two independent checkers
+without a single message."""
 
 from __future__ import annotations
 
@@ -11,11 +12,11 @@ from harness.paths import DIST_DIR, PYTHON, dist_fmus
 
 BIN = Path(PYTHON).parent
 # Collected at import: an empty dist/ yields one failing case instead of silently none.
-FMUS = dist_fmus() or [None]
+FMUS = (dist_fmus() + sorted((DIST_DIR / "fmi3").glob("*.fmu"))) or [None]
 
 
 def _id(p: Path | None) -> str:
-    return p.name if p else "no-fmu-in-dist"
+    return str(p.relative_to(DIST_DIR)) if p else "no-fmu-in-dist"
 
 
 def _require(fmu: Path | None) -> Path:
