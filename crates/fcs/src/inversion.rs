@@ -14,33 +14,23 @@ use nalgebra::{Matrix2, Matrix4, SMatrix, SVector, Vector2, Vector4};
 
 use crate::FcsError;
 
+/// Number of reduced states.
+const N: usize = controls::body::REDUCED_LEN;
 /// A vector over the reduced states (canonical order, [`STATE_NAMES`]).
-pub type Vector8 = SVector<f64, 8>;
+pub type Vector8 = SVector<f64, N>;
 /// A matrix over the reduced states (e.g. the plant's `A`).
-pub type Matrix8 = SMatrix<f64, 8, 8>;
+pub type Matrix8 = SMatrix<f64, N, N>;
 /// One row per controlled axis (roll, pitch, heave, yaw) over the reduced states.
-pub type Matrix4x8 = SMatrix<f64, 4, 8>;
+pub type Matrix4x8 = SMatrix<f64, 4, N>;
 
-/// Canonical state names, in order.
-pub const STATE_NAMES: [&str; 8] = ["u", "v", "w", "p", "q", "r", "phi", "theta"];
-/// Index of each state in the canonical order.
+/// Canonical state names, in order: the first states of the vehicle's rigid-body block
+/// ([`controls::body::REDUCED_NAMES`]), as the vehicle's linear model names them.
+pub const STATE_NAMES: [&str; controls::body::REDUCED_LEN] = controls::body::REDUCED_NAMES;
+/// Index of each state in the canonical order: those of the vehicle's rigid-body block
+/// ([`controls::body`]), whose first [`controls::body::REDUCED_LEN`] states the reduced model
+/// keeps in the same order.
 pub mod idx {
-    /// Body-axis velocity u (x forward), m/s.
-    pub const U: usize = 0;
-    /// Body-axis velocity v (y right), m/s.
-    pub const V: usize = 1;
-    /// Body-axis velocity w (z down), m/s.
-    pub const W: usize = 2;
-    /// Roll rate p, rad/s.
-    pub const P: usize = 3;
-    /// Pitch rate q, rad/s.
-    pub const Q: usize = 4;
-    /// Yaw rate r, rad/s.
-    pub const R: usize = 5;
-    /// Roll attitude phi, rad.
-    pub const PHI: usize = 6;
-    /// Pitch attitude theta, rad.
-    pub const THETA: usize = 7;
+    pub use controls::body::{P, PHI, Q, R, THETA, U, V, W};
 }
 
 /// Accepted names of each control input (the vehicle's names first), in u1r order.

@@ -20,6 +20,7 @@
 //! input and the controller closes the loop.
 
 use crate::data::{DataError, ENGINE_T700_BALLIN_TM100991};
+use crate::state::engine;
 use crate::units::{HP_TO_W, LB_TO_KG};
 use serde::Deserialize;
 
@@ -36,6 +37,28 @@ pub struct EngineState {
 
 /// Time derivative of [`EngineState`].
 pub type EngineStateDot = EngineState;
+
+impl EngineState {
+    /// The states as a flat block, in the order of [`crate::state::engine`].
+    #[must_use]
+    pub fn to_array(&self) -> [f64; engine::LEN] {
+        let mut e = [0.0; engine::LEN];
+        e[engine::OMEGA] = self.omega_rad_per_s;
+        e[engine::FUEL_FLOW] = self.fuel_flow_kg_per_s;
+        e[engine::ENGINE_TORQUE] = self.engine_torque_nm;
+        e
+    }
+    /// The states from a flat block in the order of [`crate::state::engine`] (the inverse of
+    /// [`Self::to_array`]).
+    #[must_use]
+    pub fn from_array(e: &[f64; engine::LEN]) -> Self {
+        Self {
+            omega_rad_per_s: e[engine::OMEGA],
+            fuel_flow_kg_per_s: e[engine::FUEL_FLOW],
+            engine_torque_nm: e[engine::ENGINE_TORQUE],
+        }
+    }
+}
 
 #[derive(Deserialize)]
 struct TableB1 {

@@ -23,6 +23,7 @@ pub mod interference;
 pub mod mass;
 pub mod mixer;
 pub mod rigid_body;
+pub mod state;
 pub mod tail_rotor;
 pub mod vehicle;
 

@@ -103,80 +103,16 @@ use crate::Sticks;
 use lti::{InputGroup, LinearModel, LtiError, Mode, ModeNaming, OperatingPoint, Signal};
 
 use crate::mbc;
-use crate::trim::model::{
-    FlightModel, FlightState, HubAcceleration, Inputs, Observed, BODY_NAMES, DOWN, EAST, NORTH,
-    OMEGA, PSI,
-};
+use crate::state::{body, linear};
+use crate::trim::model::{FlightModel, FlightState, HubAcceleration, Inputs, Observed, OMEGA};
 use crate::trim::{condition, periodic, TrimResult};
 use crate::Vec3;
 
 /// States of the full linear model (the state vector of the specification, flapping in
-/// multi-blade coordinates).
-pub const STATE_NAMES: [&str; 26] = [
-    "u",
-    "v",
-    "w",
-    "p",
-    "q",
-    "r",
-    "phi",
-    "theta",
-    "psi",
-    "x_north",
-    "y_east",
-    "z_down",
-    "beta0",
-    "beta1s",
-    "beta1c",
-    "betad",
-    "beta0_dot",
-    "beta1s_dot",
-    "beta1c_dot",
-    "betad_dot",
-    "lambda0",
-    "lambda1s",
-    "lambda1c",
-    "omega",
-    "chi_f",
-    "q_e",
-];
-const STATE_UNITS: [&str; 26] = [
-    "m/s",
-    "m/s",
-    "m/s",
-    "rad/s",
-    "rad/s",
-    "rad/s",
-    "rad",
-    "rad",
-    "rad",
-    "m",
-    "m",
-    "m",
-    "rad",
-    "rad",
-    "rad",
-    "rad",
-    "rad/s",
-    "rad/s",
-    "rad/s",
-    "rad/s",
-    "1",
-    "1",
-    "1",
-    "rad/s",
-    "engine fuel-flow unit",
-    "N m",
-];
-/// Offset in [`STATE_NAMES`] of the four flap multi-blade coordinates (beta0, beta1s, beta1c,
-/// betad).
-pub const FLAP: usize = 12;
-/// Offset in [`STATE_NAMES`] of the four flap multi-blade rates.
-pub const FLAP_RATE: usize = 16;
-/// Offset in [`STATE_NAMES`] of the three Pitt-Peters inflow states.
-pub const INFLOW: usize = 20;
-/// Offset in [`STATE_NAMES`] of the three engine states (Omega, chi_f, Q_e), the last ones.
-pub const ENGINE: usize = 23;
+/// multi-blade coordinates), laid out in [`crate::state::linear`].
+pub const STATE_NAMES: [&str; linear::LEN] = linear::NAMES;
+const STATE_UNITS: [&str; linear::LEN] = linear::UNITS;
+pub use crate::state::linear::{ENGINE, FLAP, FLAP_RATE, INFLOW};
 
 /// Pilot inputs u1 (the sticks and the throttle, %, in the canonical order of [`Sticks`]), the
 /// `"controls"` input group of the full model.
@@ -211,7 +147,7 @@ const OUTPUT_UNITS: [&str; 19] = [
     "N", "N m", "W", "rad", "rad", "rad",
 ];
 /// States, inputs and outputs of the controller's quasi-steady model.
-pub const REDUCED_STATES: [&str; 8] = ["u", "v", "w", "p", "q", "r", "phi", "theta"];
+pub const REDUCED_STATES: [&str; body::REDUCED_LEN] = body::REDUCED_NAMES;
 /// Inputs of the controller's quasi-steady model: the four flight controls (no throttle), %.
 pub const REDUCED_CONTROLS: [&str; 4] = ["lat", "long", "coll", "ped"];
 /// Outputs of the controller's quasi-steady model: the inner-loop outputs (phi, theta, vertical
@@ -264,19 +200,19 @@ pub enum LinearizeError {
 
 /// The linear state vector of a flight state (flapping in multi-blade coordinates at its azimuth),
 /// in the order of [`STATE_NAMES`].
-pub fn to_linear_state(x: &FlightState) -> [f64; 26] {
-    let mut v = [0.0; 26];
-    v[..12].copy_from_slice(&x.body);
+pub fn to_linear_state(x: &FlightState) -> [f64; linear::LEN] {
+    let mut v = [0.0; linear::LEN];
+    v[linear::BODY].copy_from_slice(&x.body);
     let (m, m_dot) = mbc::blades_to_mbc(
         x.rotor.psi,
         x.engine[OMEGA],
         &x.rotor.beta,
         &x.rotor.beta_dot,
     );
-    v[FLAP..FLAP + 4].copy_from_slice(&m);
-    v[FLAP_RATE..FLAP_RATE + 4].copy_from_slice(&m_dot);
-    v[INFLOW..INFLOW + 3].copy_from_slice(&x.rotor.lambda);
-    v[ENGINE..].copy_from_slice(&x.engine);
+    v[linear::FLAP].copy_from_slice(&m);
+    v[linear::FLAP_RATE].copy_from_slice(&m_dot);
+    v[linear::INFLOW].copy_from_slice(&x.rotor.lambda);
+    v[linear::ENGINE].copy_from_slice(&x.engine);
     v
 }
 
@@ -284,26 +220,27 @@ pub fn to_linear_state(x: &FlightState) -> [f64; 26] {
 /// [`to_linear_state`]).
 ///
 /// # Panics
-/// If `v` has other than 26 values.
+/// If `v` has other than [`linear::LEN`] values.
 pub fn from_linear_state(v: &[f64], psi_rad: f64) -> FlightState {
+    assert_eq!(v.len(), linear::LEN, "linear state of {} values", v.len());
     let mut x = FlightState::default();
-    x.body.copy_from_slice(&v[..12]);
-    x.engine.copy_from_slice(&v[ENGINE..]);
-    let m: [f64; 4] = std::array::from_fn(|i| v[FLAP + i]);
-    let m_dot: [f64; 4] = std::array::from_fn(|i| v[FLAP_RATE + i]);
+    x.body.copy_from_slice(&v[linear::BODY]);
+    x.engine.copy_from_slice(&v[linear::ENGINE]);
+    let m: [f64; linear::MBC] = std::array::from_fn(|i| v[linear::FLAP.start + i]);
+    let m_dot: [f64; linear::MBC] = std::array::from_fn(|i| v[linear::FLAP_RATE.start + i]);
     let (beta, beta_dot) = mbc::mbc_to_blades(psi_rad, x.engine[OMEGA], &m, &m_dot);
     x.rotor.psi = psi_rad;
     x.rotor.beta = beta;
     x.rotor.beta_dot = beta_dot;
-    x.rotor.lambda.copy_from_slice(&v[INFLOW..INFLOW + 3]);
+    x.rotor.lambda.copy_from_slice(&v[linear::INFLOW]);
     x
 }
 
 /// d/dt of the linear state vector from a flight state and its derivative (the multi-blade
 /// rates and accelerations from the blades', at the state's azimuth and rotor speed).
-pub fn linear_derivative(x: &FlightState, x_dot: &FlightState) -> [f64; 26] {
-    let mut v = [0.0; 26];
-    v[..12].copy_from_slice(&x_dot.body);
+pub fn linear_derivative(x: &FlightState, x_dot: &FlightState) -> [f64; linear::LEN] {
+    let mut v = [0.0; linear::LEN];
+    v[linear::BODY].copy_from_slice(&x_dot.body);
     let (psi, omega, omega_dot) = (x.rotor.psi, x.engine[OMEGA], x_dot.engine[OMEGA]);
     // d/dt of the multi-blade angles uses the blade rates the model returns (= the state's).
     let (_, m_dot) = mbc::blades_to_mbc(psi, omega, &x.rotor.beta, &x_dot.rotor.beta);
@@ -315,10 +252,10 @@ pub fn linear_derivative(x: &FlightState, x_dot: &FlightState) -> [f64; 26] {
         &x_dot.rotor.beta,
         &x_dot.rotor.beta_dot,
     );
-    v[FLAP..FLAP + 4].copy_from_slice(&m_dot);
-    v[FLAP_RATE..FLAP_RATE + 4].copy_from_slice(&m_ddot);
-    v[INFLOW..INFLOW + 3].copy_from_slice(&x_dot.rotor.lambda);
-    v[ENGINE..].copy_from_slice(&x_dot.engine);
+    v[linear::FLAP].copy_from_slice(&m_dot);
+    v[linear::FLAP_RATE].copy_from_slice(&m_ddot);
+    v[linear::INFLOW].copy_from_slice(&x_dot.rotor.lambda);
+    v[linear::ENGINE].copy_from_slice(&x_dot.engine);
     v
 }
 
@@ -335,23 +272,24 @@ pub fn outputs(
     reference_altitude_m: f64,
     y: &mut [f64],
 ) {
+    use body::{DOWN, EAST, NORTH, P, PHI, PSI, Q, R, THETA, U, V, W};
     let (sp, cp) = x.body[PSI].sin_cos();
     let (n_dot, e_dot) = (x_dot.body[NORTH], x_dot.body[EAST]);
     let b = &x.body;
     let vals = [
-        b[6],
-        b[7],
+        b[PHI],
+        b[THETA],
         -x_dot.body[DOWN],
-        b[5],
+        b[R],
         cp * n_dot + sp * e_dot,
         -sp * n_dot + cp * e_dot,
         reference_altitude_m - b[DOWN],
         b[PSI],
-        b[3],
-        b[4],
-        b[0],
-        b[1],
-        b[2],
+        b[P],
+        b[Q],
+        b[U],
+        b[V],
+        b[W],
         o.thrust_n,
         o.torque_nm,
         o.power_total_w,
@@ -363,22 +301,62 @@ pub fn outputs(
 }
 
 /// Central-difference step of each linear state (scaled to its trim magnitude where it has one).
-fn state_steps(x0: &[f64; 26]) -> [f64; 26] {
-    let mut h = [0.0; 26];
-    for (i, hi) in h.iter_mut().enumerate() {
-        *hi = match i {
-            0..=2 => 0.05,                         // m/s
-            3..=5 => 1e-3,                         // rad/s
-            6..=8 => 1e-3,                         // rad
-            9..=11 => 1.0,                         // m
-            12..=15 => 1e-4,                       // rad
-            16..=19 => 1e-3,                       // rad/s
-            20..=22 => 1e-5,                       // inflow ratio
-            ENGINE => 1e-3 * x0[i].abs().max(1.0), // rad/s
-            _ => 1e-4 * x0[i].abs().max(1e-3),
+fn state_steps(x0: &[f64; linear::LEN]) -> [f64; linear::LEN] {
+    let mut h = [0.0; linear::LEN];
+    h[body::VELOCITY].fill(0.05); // m/s
+    h[body::RATES].fill(1e-3); // rad/s
+    h[body::ATTITUDE].fill(1e-3); // rad
+    h[body::POSITION].fill(1.0); // m
+    h[linear::FLAP].fill(1e-4); // rad
+    h[linear::FLAP_RATE].fill(1e-3); // rad/s
+    h[linear::INFLOW].fill(1e-5); // inflow ratio
+    for i in linear::ENGINE {
+        h[i] = if i == linear::OMEGA {
+            1e-3 * x0[i].abs().max(1.0) // rad/s
+        } else {
+            1e-4 * x0[i].abs().max(1e-3)
         };
     }
     h
+}
+
+/// The inputs of the perturbation ([`linearize`]): the six real inputs, then the seven
+/// components of the acceleration estimate the rotor takes, treated as inputs so that the
+/// acceleration loop can be closed ([`close_acceleration_loop`]).
+mod perturbation {
+    use std::ops::Range;
+
+    /// The sticks and the throttle, % (the canonical order of `Sticks`).
+    pub const STICKS: Range<usize> = 0..5;
+    /// The rotor radius R_span, m.
+    pub const RADIUS: usize = STICKS.end;
+    /// The six real inputs.
+    pub const REAL: Range<usize> = 0..RADIUS + 1;
+    /// Body angular acceleration, rad/s^2.
+    pub const OMEGA_DOT: Range<usize> = REAL.end..REAL.end + 3;
+    /// Specific force at the c.g., m/s^2.
+    pub const SPECIFIC_FORCE: Range<usize> = OMEGA_DOT.end..OMEGA_DOT.end + 3;
+    /// Rotor-speed rate, rad/s^2.
+    pub const ROTOR_OMEGA_DOT: usize = SPECIFIC_FORCE.end;
+    /// Number of perturbed inputs.
+    pub const LEN: usize = ROTOR_OMEGA_DOT + 1;
+    /// The acceleration estimate: also the extra outputs, the accelerations the evaluation
+    /// implies, in the same order after the model's outputs.
+    pub const ACCELERATIONS: Range<usize> = OMEGA_DOT.start..LEN;
+    /// The extra output of input `i` of [`ACCELERATIONS`], after `n_outputs` model outputs.
+    pub const fn implied(i: usize, n_outputs: usize) -> usize {
+        n_outputs + i - ACCELERATIONS.start
+    }
+    /// Their central-difference steps: 0.1 % of stick travel, 1 mm of radius, 1e-3 rad/s^2,
+    /// 1e-2 m/s^2, 1e-3 rad/s^2.
+    pub const STEPS: [f64; LEN] = [
+        0.1, 0.1, 0.1, 0.1, 0.1, 1e-3, 1e-3, 1e-3, 1e-3, 1e-2, 1e-2, 1e-2, 1e-3,
+    ];
+}
+
+/// Three consecutive values from `v` (a vector's components).
+fn vec3(v: &[f64]) -> Vec3 {
+    Vec3::new(v[0], v[1], v[2])
 }
 
 /// Linearises `model` about a converged trim point: revolution-averaged Jacobians in
@@ -413,32 +391,17 @@ pub fn linearize<M: FlightModel + ?Sized>(
         opts.steps_per_revolution,
         opts.azimuth_samples,
     );
-    let linear_orbit: Vec<[f64; 26]> = orbit.iter().map(to_linear_state).collect();
-    let sticks = trim.inputs.sticks.into_array();
-    // Inputs of the perturbation: the six real inputs, then the seven components of the
-    // acceleration estimate the rotor takes (body angular acceleration, specific force, rotor-speed
-    // rate), treated as inputs so the acceleration loop can be closed below.
-    let sf = acc.specific_force_body_m_per_s2;
-    let wd = acc.omega_dot_body_rad_per_s2;
-    let u_ref = [
-        sticks[0],
-        sticks[1],
-        sticks[2],
-        sticks[3],
-        sticks[4],
-        trim.inputs.radius_m,
-        wd.x,
-        wd.y,
-        wd.z,
-        sf.x,
-        sf.y,
-        sf.z,
-        acc.rotor_omega_dot_rad_per_s2,
-    ];
+    let linear_orbit: Vec<[f64; linear::LEN]> = orbit.iter().map(to_linear_state).collect();
+    // Inputs of the perturbation ([`perturbation`]).
+    let mut u_ref = [0.0; perturbation::LEN];
+    u_ref[perturbation::STICKS].copy_from_slice(&trim.inputs.sticks.into_array());
+    u_ref[perturbation::RADIUS] = trim.inputs.radius_m;
+    u_ref[perturbation::OMEGA_DOT].copy_from_slice(acc.omega_dot_body_rad_per_s2.as_slice());
+    u_ref[perturbation::SPECIFIC_FORCE]
+        .copy_from_slice(acc.specific_force_body_m_per_s2.as_slice());
+    u_ref[perturbation::ROTOR_OMEGA_DOT] = acc.rotor_omega_dot_rad_per_s2;
     let state_step = state_steps(&linear_orbit[0]);
-    let input_step = [
-        0.1, 0.1, 0.1, 0.1, 0.1, 1e-3, 1e-3, 1e-3, 1e-3, 1e-2, 1e-2, 1e-2, 1e-3,
-    ];
+    let input_step = perturbation::STEPS;
     let n_y = OUTPUT_NAMES.len();
     let p = jacobian::Perturbation {
         state_step: &state_step,
@@ -450,35 +413,41 @@ pub fn linearize<M: FlightModel + ?Sized>(
         |j: usize, xl: &[f64], u: &[f64], xd: &mut [f64], y: &mut [f64]| -> Result<(), LtiError> {
             let x = from_linear_state(xl, orbit[j].rotor.psi);
             let inputs = Inputs {
-                sticks: Sticks::from_array(std::array::from_fn(|k| u[k])),
-                radius_m: u[5],
+                sticks: Sticks::from_array(std::array::from_fn(|k| {
+                    u[perturbation::STICKS.start + k]
+                })),
+                radius_m: u[perturbation::RADIUS],
             };
             let a = HubAcceleration {
-                omega_dot_body_rad_per_s2: Vec3::new(u[6], u[7], u[8]),
-                specific_force_body_m_per_s2: Vec3::new(u[9], u[10], u[11]),
-                rotor_omega_dot_rad_per_s2: u[12],
+                omega_dot_body_rad_per_s2: vec3(&u[perturbation::OMEGA_DOT]),
+                specific_force_body_m_per_s2: vec3(&u[perturbation::SPECIFIC_FORCE]),
+                rotor_omega_dot_rad_per_s2: u[perturbation::ROTOR_OMEGA_DOT],
             };
             let (dx, obs) = model.derivatives(&x, &inputs, &atm, &a);
             xd.copy_from_slice(&linear_derivative(&x, &dx));
             outputs(&x, &dx, &obs, atm.altitude_m, &mut y[..n_y]);
-            y[n_y..n_y + 3].copy_from_slice(&obs.omega_dot_body_rad_per_s2);
-            y[n_y + 3..n_y + 6].copy_from_slice(&obs.specific_force_body_m_per_s2);
-            y[n_y + 6] = dx.engine[OMEGA];
+            let implied = |r: std::ops::Range<usize>| {
+                perturbation::implied(r.start, n_y)..perturbation::implied(r.end, n_y)
+            };
+            y[implied(perturbation::OMEGA_DOT)].copy_from_slice(&obs.omega_dot_body_rad_per_s2);
+            y[implied(perturbation::SPECIFIC_FORCE)]
+                .copy_from_slice(&obs.specific_force_body_m_per_s2);
+            y[perturbation::implied(perturbation::ROTOR_OMEGA_DOT, n_y)] = dx.engine[OMEGA];
             Ok(())
         };
     let raw = jacobian::averaged(&p, &u_ref, |j, x| x.copy_from_slice(&linear_orbit[j]), f)?;
     let jac = close_acceleration_loop(&raw, n_y)?;
-    let u_ref = &u_ref[..6];
+    let u_ref = &u_ref[perturbation::REAL];
 
     // Operating point: revolution means of the states and outputs.
-    let mut state_trim = vec![0.0; 26];
+    let mut state_trim = vec![0.0; linear::LEN];
     let mut output_trim = vec![0.0; OUTPUT_NAMES.len()];
     let mut y = vec![0.0; OUTPUT_NAMES.len()];
     let w = 1.0 / orbit.len() as f64;
     for (x, xl) in orbit.iter().zip(&linear_orbit) {
         let (dx, obs) = model.derivatives(x, &trim.inputs, &atm, &acc);
         outputs(x, &dx, &obs, atm.altitude_m, &mut y);
-        for i in 0..26 {
+        for i in 0..linear::LEN {
             state_trim[i] += w * xl[i];
         }
         for i in 0..y.len() {
@@ -527,16 +496,22 @@ pub fn linearize<M: FlightModel + ?Sized>(
     .with_input_group(InputGroup {
         name: "controls".into(),
         inputs: sig(&CONTROL_NAMES, &["%"; 5]),
-        trim: u_ref[..5].to_vec(),
-        b: jac.b.columns(0, 5).into_owned(),
-        d: jac.d.columns(0, 5).into_owned(),
+        trim: u_ref[perturbation::STICKS].to_vec(),
+        b: jac
+            .b
+            .columns(perturbation::STICKS.start, perturbation::STICKS.len())
+            .into_owned(),
+        d: jac
+            .d
+            .columns(perturbation::STICKS.start, perturbation::STICKS.len())
+            .into_owned(),
     })?
     .with_input_group(InputGroup {
         name: RADIUS_NAME.into(),
         inputs: sig(&[RADIUS_NAME], &["m"]),
-        trim: vec![u_ref[5]],
-        b: jac.b.columns(5, 1).into_owned(),
-        d: jac.d.columns(5, 1).into_owned(),
+        trim: vec![u_ref[perturbation::RADIUS]],
+        b: jac.b.columns(perturbation::RADIUS, 1).into_owned(),
+        d: jac.d.columns(perturbation::RADIUS, 1).into_owned(),
     })?;
     let reduced = reduce_for_controller(&full)?;
     let naming = ModeNaming {
@@ -552,7 +527,7 @@ pub fn linearize<M: FlightModel + ?Sized>(
 
 /// Number of acceleration components the rotor takes as inputs and the evaluation implies:
 /// body angular acceleration (3), specific force at the CG (3), rotor-speed rate (1).
-const ACCELERATIONS: usize = 7;
+const ACCELERATIONS: usize = perturbation::ACCELERATIONS.end - perturbation::ACCELERATIONS.start;
 
 /// Closes the acceleration loop of the averaged Jacobians.
 ///
@@ -611,11 +586,11 @@ fn close_acceleration_loop(
 /// An [`LtiError`] if `full` lacks a named state, input or output, or the residualised rotor
 /// block is singular.
 pub fn reduce_for_controller(full: &LinearModel) -> Result<LinearModel, LtiError> {
-    let residualise: Vec<&str> = STATE_NAMES[FLAP..ENGINE].to_vec();
-    let truncate: Vec<&str> = BODY_NAMES[8..]
+    let residualise: Vec<&str> = STATE_NAMES[linear::FLAP.start..linear::ENGINE.start].to_vec();
+    let truncate: Vec<&str> = body::NAMES[body::PSI..]
         .iter()
         .copied()
-        .chain(STATE_NAMES[ENGINE..].iter().copied())
+        .chain(STATE_NAMES[linear::ENGINE].iter().copied())
         .collect();
     let mut reduced = full
         .select_inputs("controls", &REDUCED_CONTROLS)?

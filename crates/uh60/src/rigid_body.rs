@@ -8,6 +8,7 @@
 //! The Euler kinematics are singular at theta = +-90 deg; helicopter flight here stays far from it.
 
 use crate::loads::{Loads, Vec3};
+use crate::state::body;
 use nalgebra::Matrix3;
 
 /// Rigid-body states. Velocities in m/s, rates in rad/s, angles in rad, positions in m.
@@ -43,6 +44,43 @@ pub struct BodyState {
 pub type BodyStateDot = BodyState;
 
 impl BodyState {
+    /// The states as a flat block, in the order of [`crate::state::body`].
+    #[must_use]
+    pub fn to_array(&self) -> [f64; body::LEN] {
+        let mut b = [0.0; body::LEN];
+        b[body::U] = self.u;
+        b[body::V] = self.v;
+        b[body::W] = self.w;
+        b[body::P] = self.p;
+        b[body::Q] = self.q;
+        b[body::R] = self.r;
+        b[body::PHI] = self.phi;
+        b[body::THETA] = self.theta;
+        b[body::PSI] = self.psi;
+        b[body::NORTH] = self.north_m;
+        b[body::EAST] = self.east_m;
+        b[body::DOWN] = self.down_m;
+        b
+    }
+    /// The states from a flat block in the order of [`crate::state::body`] (the inverse of
+    /// [`Self::to_array`]).
+    #[must_use]
+    pub fn from_array(b: &[f64; body::LEN]) -> Self {
+        Self {
+            u: b[body::U],
+            v: b[body::V],
+            w: b[body::W],
+            p: b[body::P],
+            q: b[body::Q],
+            r: b[body::R],
+            phi: b[body::PHI],
+            theta: b[body::THETA],
+            psi: b[body::PSI],
+            north_m: b[body::NORTH],
+            east_m: b[body::EAST],
+            down_m: b[body::DOWN],
+        }
+    }
     /// Body-axis velocity vector (u, v, w), m/s.
     #[must_use]
     pub fn velocity_body_m_per_s(&self) -> Vec3 {

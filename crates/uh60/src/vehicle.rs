@@ -2,8 +2,8 @@
 //! with the mixer; the state vector, its derivative and the outputs, and a fixed-step RK4.
 //!
 //! State vector (the study's eq. 2 with the rotor azimuth and the individual blades), SI:
-//! `[u v w p q r phi theta psi north east down | psi_rotor beta_1..4 beta_dot_1..4
-//!   lambda0 lambda1s lambda1c | Omega chi_f Q_e]` ([`VehicleState::NAMES`]).
+//! `[u v w p q r phi theta psi x_north y_east z_down | psi_rotor beta_1..4 beta_dot_1..4
+//!   lambda0 lambda1s lambda1c | Omega chi_f Q_e]`, laid out once in [`crate::state`].
 //!
 //! Position and altitude: the NED origin is at the reference altitude `Environment::altitude_m`,
 //! so the altitude is `altitude_m - down_m`, and ISA is evaluated there.
@@ -33,6 +33,7 @@ use crate::mixer::{Mixer, PitchControls};
 pub use crate::morphing::BladeKind;
 use crate::rigid_body::{BodyState, RigidBody};
 use crate::rotor::{MainRotor, RotorInputs, RotorOutput, RotorState};
+use crate::state::{self, inflow};
 use crate::tail_rotor::{TailRotor, TailRotorOutput};
 use crate::units::{DEG_TO_RAD, G0_M_PER_S2, HP_TO_W, KT_TO_M_PER_S, SLUG_FT2_TO_KG_M2};
 use crate::Sticks;
@@ -256,74 +257,23 @@ pub struct VehicleState {
 }
 
 impl VehicleState {
-    /// Number of scalar states.
-    pub const LEN: usize = 27;
-    /// State names, in vector order (SI units).
-    pub const NAMES: [&'static str; Self::LEN] = [
-        "u",
-        "v",
-        "w",
-        "p",
-        "q",
-        "r",
-        "phi",
-        "theta",
-        "psi",
-        "north",
-        "east",
-        "down",
-        "psi_rotor",
-        "beta_1",
-        "beta_2",
-        "beta_3",
-        "beta_4",
-        "beta_dot_1",
-        "beta_dot_2",
-        "beta_dot_3",
-        "beta_dot_4",
-        "lambda0",
-        "lambda1s",
-        "lambda1c",
-        "omega",
-        "fuel_flow",
-        "engine_torque",
-    ];
+    /// Number of scalar states ([`state::LEN`]).
+    pub const LEN: usize = state::LEN;
+    /// State names, in vector order (SI units: [`state::UNITS`]); the layout is [`crate::state`].
+    pub const NAMES: [&'static str; Self::LEN] = state::NAMES;
 
-    /// The state as a flat vector.
+    /// The state as a flat vector, in the order of [`crate::state`].
     #[must_use]
     pub fn to_vec(&self) -> [f64; Self::LEN] {
-        let b = &self.body;
         let r = &self.rotor;
-        let e = &self.engine;
-        [
-            b.u,
-            b.v,
-            b.w,
-            b.p,
-            b.q,
-            b.r,
-            b.phi,
-            b.theta,
-            b.psi,
-            b.north_m,
-            b.east_m,
-            b.down_m,
-            r.psi,
-            r.beta[0],
-            r.beta[1],
-            r.beta[2],
-            r.beta[3],
-            r.beta_dot[0],
-            r.beta_dot[1],
-            r.beta_dot[2],
-            r.beta_dot[3],
-            r.lambda[0],
-            r.lambda[1],
-            r.lambda[2],
-            e.omega_rad_per_s,
-            e.fuel_flow_kg_per_s,
-            e.engine_torque_nm,
-        ]
+        let mut x = [0.0; Self::LEN];
+        x[state::BODY].copy_from_slice(&self.body.to_array());
+        x[state::PSI_ROTOR] = r.psi;
+        x[state::BETA].copy_from_slice(&r.beta);
+        x[state::BETA_DOT].copy_from_slice(&r.beta_dot);
+        x[state::LAMBDA].copy_from_slice(&r.lambda);
+        x[state::ENGINE].copy_from_slice(&self.engine.to_array());
+        x
     }
 
     /// The state from a flat vector of at least [`Self::LEN`] values.
@@ -338,35 +288,17 @@ impl VehicleState {
     /// The state from a flat vector; `None` if it has fewer than [`Self::LEN`] values.
     #[must_use]
     pub fn try_from_slice(x: &[f64]) -> Option<Self> {
-        if x.len() < Self::LEN {
-            return None;
-        }
+        let x: &[f64; Self::LEN] = x.get(..Self::LEN)?.try_into().ok()?;
+        let block = |r: std::ops::Range<usize>| &x[r];
         Some(Self {
-            body: BodyState {
-                u: x[0],
-                v: x[1],
-                w: x[2],
-                p: x[3],
-                q: x[4],
-                r: x[5],
-                phi: x[6],
-                theta: x[7],
-                psi: x[8],
-                north_m: x[9],
-                east_m: x[10],
-                down_m: x[11],
-            },
+            body: BodyState::from_array(block(state::BODY).try_into().ok()?),
             rotor: RotorState {
-                psi: x[12],
-                beta: [x[13], x[14], x[15], x[16]],
-                beta_dot: [x[17], x[18], x[19], x[20]],
-                lambda: [x[21], x[22], x[23]],
+                psi: x[state::PSI_ROTOR],
+                beta: block(state::BETA).try_into().ok()?,
+                beta_dot: block(state::BETA_DOT).try_into().ok()?,
+                lambda: block(state::LAMBDA).try_into().ok()?,
             },
-            engine: EngineState {
-                omega_rad_per_s: x[24],
-                fuel_flow_kg_per_s: x[25],
-                engine_torque_nm: x[26],
-            },
+            engine: EngineState::from_array(block(state::ENGINE).try_into().ok()?),
         })
     }
 }
@@ -984,9 +916,9 @@ impl<R: RotorModel> Vehicle<R> {
             beta1s_dot_rad_per_s: rotor_out.beta1s_dot,
             beta1c_dot_rad_per_s: rotor_out.beta1c_dot,
             betad_dot_rad_per_s: rotor_out.betad_dot,
-            lambda0: x.rotor.lambda[0],
-            lambda1s: x.rotor.lambda[1],
-            lambda1c: x.rotor.lambda[2],
+            lambda0: x.rotor.lambda[inflow::LAMBDA0],
+            lambda1s: x.rotor.lambda[inflow::LAMBDA1S],
+            lambda1c: x.rotor.lambda[inflow::LAMBDA1C],
             airspeed_m_per_s: airspeed,
             alpha_rad: v_air.z.atan2(v_air.x),
             beta_rad: if airspeed > 1e-9 {
@@ -1128,7 +1060,7 @@ impl<R: RotorModel> Vehicle<R> {
         for i in 0..N {
             x1[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         }
-        x1[12] = x1[12].rem_euclid(std::f64::consts::TAU);
+        x1[state::PSI_ROTOR] = x1[state::PSI_ROTOR].rem_euclid(std::f64::consts::TAU);
         *x = VehicleState::from_slice(&x1);
     }
 }

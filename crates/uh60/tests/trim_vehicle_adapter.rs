@@ -10,16 +10,12 @@ fn flat_state_round_trips_through_the_vehicle_state_by_name() {
     let v = VehicleState::from_slice(&values);
     let flat = FlightState::from_vehicle_state(&v);
     let by_name = |n: &str| values[VehicleState::NAMES.iter().position(|m| *m == n).unwrap()];
-    // The vehicle calls the positions north / east / down and the engine states
-    // omega / fuel_flow / engine_torque.
-    let vehicle_body = [
-        "u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "north", "east", "down",
-    ];
-    for (i, n) in vehicle_body.iter().enumerate() {
-        assert_eq!(flat.body[i], by_name(n), "{} / {n}", BODY_NAMES[i]);
+    // One set of names (`uh60::state`) for the vehicle's vector and the flat state.
+    for (i, n) in BODY_NAMES.iter().enumerate() {
+        assert_eq!(flat.body[i], by_name(n), "{n}");
     }
-    for (i, n) in ["omega", "fuel_flow", "engine_torque"].iter().enumerate() {
-        assert_eq!(flat.engine[i], by_name(n), "{} / {n}", ENGINE_NAMES[i]);
+    for (i, n) in ENGINE_NAMES.iter().enumerate() {
+        assert_eq!(flat.engine[i], by_name(n), "{n}");
     }
     assert_eq!(flat.rotor.psi, by_name("psi_rotor"));
     assert_eq!(flat.rotor.beta[2], by_name("beta_3"));

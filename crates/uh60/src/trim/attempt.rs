@@ -7,7 +7,7 @@ use super::newton::{NewtonOptions, NewtonReport, Outcome};
 use super::options::TrimOptions;
 use super::periodic::Orbit;
 use super::request::{LateralConstraint, TrimError, TrimRequest, TrimResult};
-use super::setup::Setup;
+use super::setup::{self, unknown, Setup, RESIDUALS};
 use super::{body, engine};
 use crate::Sticks;
 
@@ -18,7 +18,7 @@ pub struct Start {
     pub x: Vec<f64>,
     pub base: FlightState,
     pub inputs: Inputs,
-    /// Whether `x[4]` is the sideslip (zero bank) rather than phi.
+    /// Whether the unknown [`unknown::PHI_OR_BETA`] is the sideslip (zero bank) rather than phi.
     pub zero_bank: bool,
 }
 
@@ -35,14 +35,10 @@ impl Start {
             sticks: Sticks::from_flight(opts.initial_sticks_pct, throttle_guess),
             radius_m: req.radius_m,
         };
-        let x = vec![
-            inputs.sticks.lateral,
-            inputs.sticks.longitudinal,
-            inputs.sticks.collective,
-            inputs.sticks.pedal,
-            opts.initial_phi_or_beta_rad,
-            opts.initial_theta_rad,
-        ];
+        let mut x = vec![0.0; unknown::LEN];
+        x[unknown::STICKS].copy_from_slice(&inputs.sticks.flight());
+        x[unknown::PHI_OR_BETA] = opts.initial_phi_or_beta_rad;
+        x[unknown::THETA] = opts.initial_theta_rad;
         Self {
             x,
             base,
@@ -128,7 +124,7 @@ pub fn run<M: FlightModel + ?Sized>(
     let mut x = start.x.clone();
     if start.zero_bank != zero_bank {
         // The fifth unknown changes meaning (phi <-> sideslip): start it level.
-        x[4] = 0.0;
+        x[unknown::PHI_OR_BETA] = 0.0;
     }
     let mut base = start.base;
     let mut inputs = Inputs {
@@ -146,21 +142,16 @@ pub fn run<M: FlightModel + ?Sized>(
         iterations += rep.iterations;
         x.clone_from(&rep.x);
         base = solved.base;
-        inputs.sticks.lateral = x[0];
-        inputs.sticks.longitudinal = x[1];
-        inputs.sticks.collective = x[2];
-        inputs.sticks.pedal = x[3];
+        inputs.sticks = Sticks::from_flight(setup::flight_sticks(&x), inputs.sticks.throttle);
 
         let erep = engine::solve(&setup, &x, &base, &inputs, omega, opts)?;
-        inputs.sticks.throttle = erep.x[0];
-        base.engine[1] = erep.x[1];
-        base.engine[2] = erep.x[2];
+        engine::apply(&erep.x, &mut inputs, &mut base);
 
         // Final evaluation with everything in place.
         let orbit = setup
             .orbit(&x, &base, &inputs, &opts.periodic)
             .map_err(TrimError::InvalidRequest)?;
-        let body_ok = (0..6).all(|i| (orbit.body_dot[i] / body_opts.residual_scale[i]).abs() < 1.0);
+        let body_ok = scaled_residuals(&orbit, &body_opts).all(|r| r < 1.0);
         let engine_ok = erep.converged();
         if let Some(f) = solved.not_periodic {
             if !orbit.periodic {
@@ -238,9 +229,7 @@ pub fn limits<M: FlightModel + ?Sized>(
     }
     let converged = body_ok && engine_in_equilibrium(a, opts) && a.orbit.periodic;
     if !converged && out.is_empty() {
-        let scaled: Vec<f64> = (0..6)
-            .map(|i| (a.orbit.body_dot[i] / body::options(opts).residual_scale[i]).abs())
-            .collect();
+        let scaled: Vec<f64> = scaled_residuals(&a.orbit, &body::options(opts)).collect();
         let (worst, value) =
             scaled
                 .iter()
@@ -264,13 +253,24 @@ pub fn limits<M: FlightModel + ?Sized>(
     out
 }
 
+/// The body accelerations of `orbit` over their tolerances, in the order of [`RESIDUALS`].
+fn scaled_residuals<'a>(
+    orbit: &'a Orbit,
+    body_opts: &'a NewtonOptions,
+) -> impl Iterator<Item = f64> + 'a {
+    orbit.body_dot[RESIDUALS]
+        .iter()
+        .zip(&body_opts.residual_scale)
+        .map(|(d, s)| (d / s).abs())
+}
+
 /// Controls and angles at their bounds where the last Newton step points beyond them.
 fn stops(a: &Attempt, body_opts: &NewtonOptions) -> Vec<TrimLimit> {
     let Some(target) = &a.body.newton_target else {
         return Vec::new();
     };
     let mut out = Vec::new();
-    for (j, &wanted) in target.iter().enumerate().take(6) {
+    for (j, &wanted) in target.iter().enumerate().take(unknown::LEN) {
         let (lo, hi) = (body_opts.lower[j], body_opts.upper[j]);
         let stop = if a.x[j] <= lo + 1e-9 && wanted < lo {
             Stop::Low
@@ -279,7 +279,7 @@ fn stops(a: &Attempt, body_opts: &NewtonOptions) -> Vec<TrimLimit> {
         } else {
             continue;
         };
-        out.push(if j < 4 {
+        out.push(if unknown::STICKS.contains(&j) {
             TrimLimit::ControlStop {
                 control: Control::STICKS[j],
                 stop,
@@ -287,10 +287,10 @@ fn stops(a: &Attempt, body_opts: &NewtonOptions) -> Vec<TrimLimit> {
                 wanted_pct: wanted,
             }
         } else {
-            let angle = match (j, a.zero_bank) {
-                (4, true) => Angle::Sideslip,
-                (4, false) => Angle::Phi,
-                _ => Angle::Theta,
+            let angle = match (j == unknown::PHI_OR_BETA, a.zero_bank) {
+                (true, true) => Angle::Sideslip,
+                (true, false) => Angle::Phi,
+                (false, _) => Angle::Theta,
             };
             TrimLimit::AttitudeBound {
                 angle,
@@ -303,7 +303,7 @@ fn stops(a: &Attempt, body_opts: &NewtonOptions) -> Vec<TrimLimit> {
 
 /// The engine rates against their tolerance, on the final orbit.
 fn engine_in_equilibrium(a: &Attempt, opts: &TrimOptions) -> bool {
-    (0..3).all(|i| {
+    (0..model::ENGINE_LEN).all(|i| {
         a.orbit.engine_dot[i].abs()
             < opts.engine_relative_tolerance_per_s
                 * a.orbit.start.engine[i].abs().max(opts.engine_scale_floor)
@@ -319,14 +319,10 @@ pub fn result<M: FlightModel + ?Sized>(
     mut notes: Vec<String>,
 ) -> TrimResult {
     let limits = limits(&a, model, opts);
-    let (phi, theta, beta) = if a.zero_bank {
-        (0.0, a.x[5], a.x[4])
-    } else {
-        (a.x[4], a.x[5], a.sideslip_rad)
-    };
-    let mut residual = [0.0; 9];
-    residual[..6].copy_from_slice(&a.orbit.body_dot[..6]);
-    residual[6..].copy_from_slice(&a.orbit.engine_dot);
+    let (phi, theta, beta) = setup::attitude(&a.x, a.zero_bank, a.sideslip_rad);
+    let mut residual = [0.0; RESIDUALS.end + model::ENGINE_LEN];
+    residual[RESIDUALS].copy_from_slice(&a.orbit.body_dot[RESIDUALS]);
+    residual[RESIDUALS.end..].copy_from_slice(&a.orbit.engine_dot);
     let converged = limits.is_empty();
     let mut lines = a.notes.clone();
     lines.append(&mut notes);

@@ -7,7 +7,7 @@ use super::model::{FlightModel, FlightState, Inputs, CONTROL_TRAVEL_PCT};
 use super::newton::{self, NewtonOptions, NewtonReport};
 use super::options::TrimOptions;
 use super::request::TrimError;
-use super::setup::Setup;
+use super::setup::{Setup, RESIDUALS};
 
 /// Newton settings of the stage; the residuals are scaled by their tolerances, so convergence is
 /// a scaled max-norm below 1.
@@ -64,7 +64,7 @@ pub fn solve<M: FlightModel + ?Sized>(
         if orbit.start.rotor.beta.iter().all(|b| b.is_finite()) {
             warm.borrow_mut().rotor = orbit.start.rotor;
         }
-        r.copy_from_slice(&orbit.body_dot[..6]);
+        r.copy_from_slice(&orbit.body_dot[RESIDUALS]);
         if !orbit.periodic {
             fail.get_or_insert_with(|| {
                 format!(

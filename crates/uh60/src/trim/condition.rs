@@ -5,6 +5,7 @@
 use crate::Vec3;
 
 use super::model::*;
+use crate::state::body::LEN as BODY_LEN;
 
 /// Angle of attack for which the velocity (airspeed V, sideslip beta) at attitude (phi, theta)
 /// climbs at flight-path angle gamma:
@@ -32,8 +33,8 @@ pub fn body_state(
     theta_rad: f64,
     heading_rad: f64,
     turn_rate_rad_per_s: f64,
-) -> Option<[f64; 12]> {
-    let mut b = [0.0; 12];
+) -> Option<[f64; BODY_LEN]> {
+    let mut b = [0.0; BODY_LEN];
     if airspeed_m_per_s > 0.0 {
         let alpha = angle_of_attack_rad(gamma_rad, beta_rad, phi_rad, theta_rad)?;
         b[U] = airspeed_m_per_s * alpha.cos() * beta_rad.cos();
@@ -56,7 +57,7 @@ pub fn body_state(
 
 /// Steady hub accelerations: no angular acceleration; specific force = omega x V - g (body);
 /// rotor speed constant (the periodic orbit freezes it, and at trim its rate is zero).
-pub fn steady_acceleration(body: &[f64; 12], g_m_per_s2: f64) -> HubAcceleration {
+pub fn steady_acceleration(body: &[f64; BODY_LEN], g_m_per_s2: f64) -> HubAcceleration {
     let v = Vec3::new(body[U], body[V], body[W]);
     let w = Vec3::new(body[P], body[Q], body[R]);
     let (sf, cf) = body[PHI].sin_cos();

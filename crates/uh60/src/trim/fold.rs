@@ -1,5 +1,6 @@
 //! Across a fold of the trim curve in airspeed: the rigid-body stage with the collective given
-//! and the airspeed unknown ([lat, long, V, ped, phi or beta, theta]). Where the curve of
+//! and the airspeed unknown (in the collective's place [`unknown::COLLECTIVE`]: [lat, long, V, ped,
+//! phi or beta, theta]). Where the curve of
 //! collective against airspeed turns back (the trim's Jacobian is singular there, and continuation
 //! in airspeed stops), the airspeed as a function of the collective stays regular.
 
@@ -11,7 +12,7 @@ use super::model::FlightModel;
 use super::newton::{self, Outcome};
 use super::options::TrimOptions;
 use super::request::{TrimError, TrimRequest};
-use super::setup::Setup;
+use super::setup::{unknown, Setup, RESIDUALS};
 
 /// A converged point of the collective walk: its airspeed and the start it gives.
 pub struct FoldPoint {
@@ -30,22 +31,23 @@ pub fn solve_at_collective<M: FlightModel + ?Sized>(
     opts: &TrimOptions,
 ) -> Result<(Option<FoldPoint>, usize), TrimError> {
     let mut nopts = body::options(opts);
-    nopts.jacobian_step[2] = opts.fold_airspeed_jacobian_step_m_per_s;
-    nopts.max_step[2] = opts.fold_max_airspeed_step_m_per_s;
-    nopts.lower[2] = 0.0;
-    nopts.upper[2] = airspeed_max_m_per_s;
+    const AIRSPEED: usize = unknown::COLLECTIVE;
+    nopts.jacobian_step[AIRSPEED] = opts.fold_airspeed_jacobian_step_m_per_s;
+    nopts.max_step[AIRSPEED] = opts.fold_max_airspeed_step_m_per_s;
+    nopts.lower[AIRSPEED] = 0.0;
+    nopts.upper[AIRSPEED] = airspeed_max_m_per_s;
     let s = &from.start;
     let mut x0 = s.x.clone();
-    x0[2] = from.airspeed_m_per_s;
+    x0[AIRSPEED] = from.airspeed_m_per_s;
     let with_collective = |xv: &[f64]| {
         let mut x = xv.to_vec();
-        x[2] = collective_pct;
+        x[unknown::COLLECTIVE] = collective_pct;
         x
     };
     let warm = RefCell::new(s.base);
     let residual = |xv: &[f64], r: &mut [f64]| -> Result<(), String> {
         let at = TrimRequest {
-            airspeed_m_per_s: xv[2],
+            airspeed_m_per_s: xv[AIRSPEED],
             ..*req
         };
         let setup = Setup {
@@ -60,7 +62,7 @@ pub fn solve_at_collective<M: FlightModel + ?Sized>(
         if orbit.start.rotor.beta.iter().all(|b| b.is_finite()) {
             warm.borrow_mut().rotor = orbit.start.rotor;
         }
-        r.copy_from_slice(&orbit.body_dot[..6]);
+        r.copy_from_slice(&orbit.body_dot[RESIDUALS]);
         Ok(())
     };
     let rep = newton::solve(residual, &x0, &nopts).map_err(TrimError::InvalidRequest)?;
@@ -72,7 +74,7 @@ pub fn solve_at_collective<M: FlightModel + ?Sized>(
     inputs.sticks.collective = collective_pct;
     Ok((
         Some(FoldPoint {
-            airspeed_m_per_s: rep.x[2],
+            airspeed_m_per_s: rep.x[AIRSPEED],
             start: Start {
                 x: with_collective(&rep.x),
                 base: warm.into_inner(),

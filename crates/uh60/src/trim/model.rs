@@ -8,51 +8,28 @@ use crate::rotor::RotorState;
 use crate::Sticks;
 use crate::Vec3;
 
-/// Rigid-body state layout: body-axis velocities (m/s), rates (rad/s), Euler 3-2-1 angles
-/// (rad), flat-earth position north / east / down (m).
-pub const BODY_NAMES: [&str; 12] = [
-    "u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_north", "y_east", "z_down",
-];
-/// Index in [`FlightState::body`] of u, the body-axis velocity along x (forward), m/s.
-pub const U: usize = 0;
-/// Index of v, the body-axis velocity along y (right), m/s.
-pub const V: usize = 1;
-/// Index of w, the body-axis velocity along z (down), m/s.
-pub const W: usize = 2;
-/// Index of the roll rate p, rad/s (positive right wing down).
-pub const P: usize = 3;
-/// Index of the pitch rate q, rad/s (positive nose up).
-pub const Q: usize = 4;
-/// Index of the yaw rate r, rad/s (positive nose right).
-pub const R: usize = 5;
-/// Index of the roll angle phi, rad (positive right wing down).
-pub const PHI: usize = 6;
-/// Index of the pitch attitude theta, rad (positive nose up).
-pub const THETA: usize = 7;
-/// Index of the heading psi, rad (from north towards east).
-pub const PSI: usize = 8;
-/// Index of the position north of the NED origin, m.
-pub const NORTH: usize = 9;
-/// Index of the position east of the NED origin, m.
-pub const EAST: usize = 10;
-/// Index of the position below the NED origin, m (altitude = reference altitude - down).
-pub const DOWN: usize = 11;
-
-/// Engine state layout: rotor speed Omega (rad/s), fuel flow chi_f, engine torque Q_e (N m).
-pub const ENGINE_NAMES: [&str; 3] = ["omega", "chi_f", "q_e"];
-/// Index of the rotor speed Omega (rad/s) in [`FlightState::engine`].
-pub const OMEGA: usize = 0;
+use crate::state::body::LEN as BODY_LEN;
+/// The rigid-body layout of [`FlightState::body`] (body-axis velocities m/s, rates rad/s, Euler
+/// 3-2-1 angles rad, flat-earth position north / east / down m), declared in [`crate::state`].
+pub use crate::state::body::{
+    DOWN, EAST, NAMES as BODY_NAMES, NORTH, P, PHI, PSI, Q, R, THETA, U, V, W,
+};
+/// The engine layout of [`FlightState::engine`] (rotor speed Omega rad/s, fuel flow chi_f kg/s,
+/// engine torque Q_e N m), declared in [`crate::state`].
+pub use crate::state::engine::{
+    ENGINE_TORQUE, FUEL_FLOW, LEN as ENGINE_LEN, NAMES as ENGINE_NAMES, OMEGA,
+};
 
 /// The full vehicle state in flat form.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct FlightState {
     /// Rigid-body states in the order of [`BODY_NAMES`] (indices [`U`] ... [`DOWN`]).
-    pub body: [f64; 12],
+    pub body: [f64; BODY_LEN],
     /// Main-rotor states: azimuth, individual blade flap angles and rates, Pitt-Peters inflow.
     pub rotor: RotorState,
     /// Engine states in the order of [`ENGINE_NAMES`]: Omega (rad/s), fuel flow chi_f (kg/s),
     /// engine torque Q_e referred to the main rotor (N m).
-    pub engine: [f64; 3],
+    pub engine: [f64; ENGINE_LEN],
 }
 
 /// Travel of every pilot control (sticks, pedals, throttle), % from stop to stop.
@@ -173,11 +150,11 @@ pub trait FlightModel {
     fn nominal_rotor_speed_rad_per_s(&self) -> f64;
 
     /// Starting guess of the engine states (at nominal rotor speed) and the throttle, %.
-    fn engine_guess(&self) -> ([f64; 3], f64);
+    fn engine_guess(&self) -> ([f64; ENGINE_LEN], f64);
 
     /// Engine states and throttle (%) expected at rotor speed `omega` delivering
     /// `load_power_w`: the start of the engine-equilibrium iteration.
-    fn engine_for_load(&self, omega_rad_per_s: f64, load_power_w: f64) -> ([f64; 3], f64) {
+    fn engine_for_load(&self, omega_rad_per_s: f64, load_power_w: f64) -> ([f64; ENGINE_LEN], f64) {
         let _ = (omega_rad_per_s, load_power_w);
         self.engine_guess()
     }

@@ -3,6 +3,7 @@
 //! psi = 0 repeats; then revolution averages of the body and engine derivatives.
 
 use crate::rotor::RotorState;
+use crate::state::{body, engine};
 
 use super::model::*;
 
@@ -39,10 +40,10 @@ pub struct Orbit {
     /// State at psi = 0 at the start of the last revolution.
     pub start: FlightState,
     /// Revolution averages of the body and engine derivatives.
-    pub body_dot: [f64; 12],
+    pub body_dot: [f64; body::LEN],
     /// Revolution averages of the engine derivatives (Omega_dot rad/s^2, chi_f_dot kg/s^2,
     /// Q_e_dot N m/s).
-    pub engine_dot: [f64; 3],
+    pub engine_dot: [f64; engine::LEN],
     /// Revolution averages of the observed quantities over the last revolution.
     pub observed: Observed,
     /// Revolutions integrated.
@@ -125,8 +126,8 @@ pub fn solve<M: FlightModel + ?Sized>(
     s.rotor.psi = 0.0;
     let mut orbit = Orbit {
         start: s,
-        body_dot: [0.0; 12],
-        engine_dot: [0.0; 3],
+        body_dot: [0.0; body::LEN],
+        engine_dot: [0.0; engine::LEN],
         observed: Observed::default(),
         revolutions: 0,
         defect: f64::INFINITY,
@@ -135,8 +136,8 @@ pub fn solve<M: FlightModel + ?Sized>(
     let w = 1.0 / n as f64;
     for rev in 1..=opts.max_revolutions {
         let start = s;
-        let mut body_dot = [0.0; 12];
-        let mut engine_dot = [0.0; 3];
+        let mut body_dot = [0.0; body::LEN];
+        let mut engine_dot = [0.0; engine::LEN];
         let mut observed = Observed::default();
         for j in 0..n {
             let (k1, obs) = rotor_step(model, &mut s, u, atm, acc, dt);

@@ -7,7 +7,36 @@ use super::periodic::{self, Orbit, PeriodicOptions};
 use super::request::TrimRequest;
 use crate::Sticks;
 
-/// Unknowns of the rigid-body stage: [lat, long, coll, ped, phi or beta, theta].
+/// The unknowns of the rigid-body stage, in order: the four flight sticks (the canonical order of
+/// [`Sticks::flight`]), the bank angle phi (the sideslip beta for a zero-bank trim), the pitch
+/// attitude theta; its residuals are the six body accelerations [`RESIDUALS`].
+pub(super) mod unknown {
+    use crate::Stick;
+    use std::ops::Range;
+
+    /// The four flight sticks, %.
+    pub const STICKS: Range<usize> = 0..4;
+    /// The collective, % (the fold walk trades it for the airspeed).
+    pub const COLLECTIVE: usize = Stick::Collective.index();
+    /// phi, or the sideslip for a zero-bank trim, rad.
+    pub const PHI_OR_BETA: usize = STICKS.end;
+    /// theta, rad.
+    pub const THETA: usize = PHI_OR_BETA + 1;
+    /// Number of unknowns.
+    pub const LEN: usize = THETA + 1;
+}
+
+/// The body accelerations the rigid-body stage zeroes: u_dot v_dot w_dot p_dot q_dot r_dot, in
+/// the state's order (`crate::state::body`).
+pub(super) const RESIDUALS: std::ops::Range<usize> =
+    crate::state::body::VELOCITY.start..crate::state::body::RATES.end;
+
+/// The sticks of the unknown vector `x`.
+pub(super) fn flight_sticks(x: &[f64]) -> [f64; 4] {
+    std::array::from_fn(|i| x[unknown::STICKS.start + i])
+}
+
+/// Unknowns of the rigid-body stage ([`unknown`]).
 pub(super) struct Setup<'a, M: FlightModel + ?Sized> {
     pub model: &'a M,
     pub req: &'a TrimRequest,
@@ -19,11 +48,7 @@ pub(super) struct Setup<'a, M: FlightModel + ?Sized> {
 impl<M: FlightModel + ?Sized> Setup<'_, M> {
     /// (phi, theta, beta) for the unknown vector.
     pub fn attitude(&self, x: &[f64]) -> (f64, f64, f64) {
-        if self.zero_bank {
-            (0.0, x[5], x[4])
-        } else {
-            (x[4], x[5], self.sideslip_rad)
-        }
+        attitude(x, self.zero_bank, self.sideslip_rad)
     }
 
     fn state(&self, x: &[f64], base: &FlightState) -> Result<FlightState, String> {
@@ -61,9 +86,20 @@ impl<M: FlightModel + ?Sized> Setup<'_, M> {
         let s = self.state(x, base)?;
         let acc = condition::steady_acceleration(&s.body, self.model.gravity_m_per_s2());
         let u = Inputs {
-            sticks: Sticks::from_flight([x[0], x[1], x[2], x[3]], inputs.sticks.throttle),
+            sticks: Sticks::from_flight(flight_sticks(x), inputs.sticks.throttle),
             ..*inputs
         };
         Ok(periodic::solve(self.model, &s, &u, &self.atm, &acc, opts))
+    }
+}
+
+/// (phi, theta, beta) of the unknowns `x`: the fifth is the sideslip for a zero-bank trim (phi
+/// zero), else phi (the sideslip is the request's).
+pub(super) fn attitude(x: &[f64], zero_bank: bool, sideslip_rad: f64) -> (f64, f64, f64) {
+    let (fifth, theta) = (x[unknown::PHI_OR_BETA], x[unknown::THETA]);
+    if zero_bank {
+        (0.0, theta, fifth)
+    } else {
+        (fifth, theta, sideslip_rad)
     }
 }

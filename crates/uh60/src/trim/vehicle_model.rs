@@ -8,43 +8,18 @@ use crate::vehicle::{AccelEstimate, Controls, Environment, RotorModel, Vehicle, 
 use crate::Vec3;
 
 fn to_vehicle(x: &FlightState) -> VehicleState {
-    let b = &x.body;
     VehicleState {
-        body: BodyState {
-            u: b[0],
-            v: b[1],
-            w: b[2],
-            p: b[3],
-            q: b[4],
-            r: b[5],
-            phi: b[6],
-            theta: b[7],
-            psi: b[8],
-            north_m: b[9],
-            east_m: b[10],
-            down_m: b[11],
-        },
+        body: BodyState::from_array(&x.body),
         rotor: x.rotor,
-        engine: EngineState {
-            omega_rad_per_s: x.engine[0],
-            fuel_flow_kg_per_s: x.engine[1],
-            engine_torque_nm: x.engine[2],
-        },
+        engine: EngineState::from_array(&x.engine),
     }
 }
 
 fn from_vehicle(x: &VehicleState) -> FlightState {
-    let b = &x.body;
     FlightState {
-        body: [
-            b.u, b.v, b.w, b.p, b.q, b.r, b.phi, b.theta, b.psi, b.north_m, b.east_m, b.down_m,
-        ],
+        body: x.body.to_array(),
         rotor: x.rotor,
-        engine: [
-            x.engine.omega_rad_per_s,
-            x.engine.fuel_flow_kg_per_s,
-            x.engine.engine_torque_nm,
-        ],
+        engine: x.engine.to_array(),
     }
 }
 
@@ -127,7 +102,7 @@ impl<R: RotorModel> FlightModel for Vehicle<R> {
     fn engine_for_load(&self, omega_rad_per_s: f64, load_power_w: f64) -> ([f64; 3], f64) {
         let e = self.engine().steady_state(omega_rad_per_s, load_power_w);
         (
-            [e.omega_rad_per_s, e.fuel_flow_kg_per_s, e.engine_torque_nm],
+            e.to_array(),
             self.engine().throttle_for_power_pct(load_power_w),
         )
     }
