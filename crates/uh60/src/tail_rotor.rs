@@ -19,6 +19,7 @@
 //! starboard and 20 deg up: body force `T (0, cos 20, -sin 20)`.
 
 use crate::data::{DataError, UH60A_GENHEL_PARAMETERS};
+use crate::interference::{Interference, WashState};
 use crate::loads::{Loads, Vec3};
 use crate::units::{DEG_TO_RAD, FT_TO_M, KT_TO_M_PER_S, LBF_TO_N, SLUG_FT2_TO_KG_M2};
 use nalgebra::Matrix3;
@@ -142,6 +143,34 @@ pub struct TailRotorOutput {
 }
 
 impl TailRotor {
+    /// Air velocity at the tail-rotor hub relative to the blades, body axes, m/s (the input of
+    /// [`Self::evaluate`]): the air at the c.g. `v_air_cg_body` in the fin's dynamic-pressure ratio
+    /// and sidewash and the fuselage downwash (GenHel's tail rotor sits in the fin's flow field),
+    /// the main-rotor wash at the fuselage, and the body rotation about the c.g. with the hub at
+    /// `r_hub_m`.
+    #[must_use]
+    pub fn inflow_velocity_m_per_s(
+        interference: &Interference,
+        wash: &WashState,
+        v_air_cg_body: Vec3,
+        omega_body: Vec3,
+        r_hub_m: Vec3,
+    ) -> Vec3 {
+        let (alpha_wf, psi_wf) = crate::fuselage::alpha_psi_deg(v_air_cg_body);
+        let eta = interference.fin_q_ratio.eval(psi_wf).max(0.0).sqrt();
+        let sigma = interference.fin_sidewash_deg.eval(psi_wf) * DEG_TO_RAD;
+        let eps = interference.stab_downwash_deg.eval(alpha_wf) * DEG_TO_RAD;
+        let v = v_air_cg_body;
+        Vec3::new(
+            v.x * eta,
+            (v.y - v.x * sigma) * eta,
+            (v.z - v.x * eps) * eta,
+        ) + wash
+            .fuselage
+            .velocity_increment_m_per_s(wash.induced_velocity_m_per_s)
+            + omega_body.cross(&r_hub_m)
+    }
+
     /// UH-60A tail rotor from the GenHel parameter file.
     pub fn uh60a() -> Result<Self, DataError> {
         let f: File = toml::from_str(UH60A_GENHEL_PARAMETERS).map_err(|e| DataError::Invalid {

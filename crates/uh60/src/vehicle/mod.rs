@@ -21,23 +21,24 @@
 //! inertial and gravity loads (the contract of `crate::rotor`), so the 6-DOF body is the airframe
 //! alone: `m = m_gross - N_b m_blade(R)` with the airframe inertias (blades excluded, as GenHel).
 
-use crate::atmosphere::{isa, AirState};
 use crate::data::DataError;
-use crate::empennage::{Empennage, EmpennageOutput};
+use crate::empennage::Empennage;
 use crate::engine::{Engine, EngineState};
-use crate::fuselage::{Fuselage, FuselageOutput};
-use crate::interference::{Interference, WashState};
+use crate::fuselage::Fuselage;
+use crate::interference::Interference;
 use crate::loads::{Loads, Vec3};
 use crate::mass::{MassProperties, PROJECT_AIRFRAME_ESTIMATES};
-use crate::mixer::{Mixer, PitchControls};
+use crate::mixer::Mixer;
 pub use crate::morphing::BladeKind;
 use crate::rigid_body::{BodyState, RigidBody};
 use crate::rotor::{MainRotor, RotorInputs, RotorOutput, RotorState};
-use crate::state::{self, inflow};
-use crate::tail_rotor::{TailRotor, TailRotorOutput};
-use crate::units::{DEG_TO_RAD, G0_M_PER_S2, HP_TO_W, KT_TO_M_PER_S, SLUG_FT2_TO_KG_M2};
+use crate::state;
+use crate::tail_rotor::TailRotor;
+use crate::units::{G0_M_PER_S2, HP_TO_W, SLUG_FT2_TO_KG_M2};
 use crate::Sticks;
 use serde::Deserialize;
+
+mod stages;
 
 /// Default integration step, s: a rotor azimuth step of 11.6 deg at 27 rad/s, from the
 /// convergence study in `docs/airframe.md` (`tests/vehicle_step_convergence.rs`).
@@ -87,6 +88,19 @@ pub trait RotorModel {
     fn evaluate(&self, x: &RotorState, u: &RotorInputs) -> RotorOutput;
     /// Polar inertia of all blades about the shaft at a span, kg m^2.
     fn polar_inertia_kg_m2(&self, radius_m: f64) -> f64;
+    /// Rate of that inertia while the span changes at `radius_dot_m_per_s`, kg m^2/s (the drive
+    /// train's `-dJ/dt Omega` torque): a central difference over 1 mm of span (exact to round-off
+    /// for the blade's quadratic-in-span inertia), zero at a fixed span.
+    fn polar_inertia_rate_kg_m2_per_s(&self, radius_m: f64, radius_dot_m_per_s: f64) -> f64 {
+        const DR_M: f64 = 1e-3;
+        if radius_dot_m_per_s != 0.0 {
+            (self.polar_inertia_kg_m2(radius_m + DR_M) - self.polar_inertia_kg_m2(radius_m - DR_M))
+                / (2.0 * DR_M)
+                * radius_dot_m_per_s
+        } else {
+            0.0
+        }
+    }
     /// Mass of one blade at a span, kg.
     fn blade_mass_kg(&self, radius_m: f64) -> f64;
 }
@@ -395,7 +409,7 @@ pub struct VehicleOutputs {
     /// Tail-rotor blade collective seen by the blades (bias and delta3 included), rad.
     pub tail_rotor_blade_pitch_rad: f64,
     // Controls.
-    /// Main-rotor collective pitch theta0 from the mixer, rad (see [`PitchControls`]).
+    /// Main-rotor collective pitch theta0 from the mixer, rad (see [`crate::mixer::PitchControls`]).
     pub theta0_rad: f64,
     /// Main-rotor longitudinal cyclic theta1s (sin psi_b coefficient), rad (raised by aft stick).
     pub theta1s_rad: f64,
@@ -659,7 +673,7 @@ impl<R: RotorModel> Vehicle<R> {
     }
 
     /// The main rotor's inputs at (x, u), as [`Self::derivatives`] builds them (for sampling the
-    /// rotor disk at a trimmed state; `derivatives` keeps its own copy to share the intermediates).
+    /// rotor disk at a trimmed state).
     #[must_use]
     pub fn main_rotor_inputs(
         &self,
@@ -668,292 +682,8 @@ impl<R: RotorModel> Vehicle<R> {
         env: &Environment,
         acc: &AccelEstimate,
     ) -> RotorInputs {
-        let b = &x.body;
-        let air = isa(env.altitude_m - b.down_m, env.temperature_offset_k);
-        let (radius_m, radius_dot_m_per_s, _) = self.clamp_radius(u.radius_m, u.radius_dot_m_per_s);
-        let pitch = self.blade_pitch(u);
-        let omega_b = b.omega_body_rad_per_s();
-        let v_air = b.velocity_body_m_per_s() - b.ned_to_body() * env.wind_ned_m_per_s;
-        self.rotor_inputs(
-            x,
-            acc,
-            &pitch,
-            &air,
-            (radius_m, radius_dot_m_per_s),
-            omega_b,
-            v_air,
-        )
-    }
-
-    /// Blade pitch from the sticks, through the mixer.
-    fn blade_pitch(&self, u: &Controls) -> PitchControls {
-        self.mixer.pitch(&u.sticks)
-    }
-
-    /// The main rotor's inputs from the pieces `derivatives` computes anyway (one definition for
-    /// the simulation and for `main_rotor_inputs`).
-    #[allow(clippy::too_many_arguments)]
-    fn rotor_inputs(
-        &self,
-        x: &VehicleState,
-        acc: &AccelEstimate,
-        pitch: &PitchControls,
-        air: &AirState,
-        (radius_m, radius_dot_m_per_s): (f64, f64),
-        omega_b: Vec3,
-        v_air: Vec3,
-    ) -> RotorInputs {
-        let r_hub = self.r_hub_m;
-        RotorInputs {
-            hub_velocity_body_m_per_s: v_air + omega_b.cross(&r_hub),
-            omega_body_rad_per_s: omega_b,
-            omega_dot_body_rad_per_s2: acc.omega_dot_body_rad_per_s2,
-            hub_specific_force_body_m_per_s2: acc.specific_force_body_m_per_s2
-                + acc.omega_dot_body_rad_per_s2.cross(&r_hub)
-                + omega_b.cross(&omega_b.cross(&r_hub)),
-            theta0_rad: pitch.theta0_rad,
-            theta1s_rad: pitch.theta1s_rad,
-            theta1c_rad: pitch.theta1c_rad,
-            omega_rad_per_s: x.engine.omega_rad_per_s,
-            omega_dot_rad_per_s2: acc.rotor_omega_dot_rad_per_s2,
-            radius_m,
-            radius_dot_m_per_s,
-            rho_kg_per_m3: air.density_kg_per_m3,
-            speed_of_sound_m_per_s: air.speed_of_sound_m_per_s,
-        }
-    }
-
-    /// Pure: dx/dt and the outputs at (x, u). No interior mutability, no allocation.
-    #[must_use]
-    pub fn derivatives(
-        &self,
-        x: &VehicleState,
-        u: &Controls,
-        env: &Environment,
-        acc: &AccelEstimate,
-    ) -> (VehicleState, VehicleOutputs) {
-        let comp = self.config.components;
-        let b = &x.body;
-        let altitude_m = env.altitude_m - b.down_m;
-        let air = isa(altitude_m, env.temperature_offset_k);
-        let rho = air.density_kg_per_m3;
-        let (radius_m, radius_dot, radius_clamped) =
-            self.clamp_radius(u.radius_m, u.radius_dot_m_per_s);
-        let pitch = self.blade_pitch(u);
-        let c_nb = b.ned_to_body();
-        let omega_b = b.omega_body_rad_per_s();
-        let v_air = b.velocity_body_m_per_s() - c_nb * env.wind_ned_m_per_s;
-        let omega_rotor = x.engine.omega_rad_per_s;
-
-        // Main rotor.
-        let r_hub = self.r_hub_m;
-        let rotor_in =
-            self.rotor_inputs(x, acc, &pitch, &air, (radius_m, radius_dot), omega_b, v_air);
-        let rotor_out = if comp.main_rotor {
-            self.rotor.evaluate(&x.rotor, &rotor_in)
-        } else {
-            let mut o = RotorOutput::default();
-            o.state_dot.psi = omega_rotor;
-            o
-        };
-        let mr_loads = if comp.main_rotor {
-            rotor_out.hub_loads_body.applied_at(r_hub)
-        } else {
-            Loads::default()
-        };
-
-        // Interference.
-        let wash: WashState = self.interference.wash(
-            rotor_out.wake_skew_rad,
-            rotor_out.beta1c_rad,
-            if comp.main_rotor {
-                rotor_out.induced_velocity_m_per_s
-            } else {
-                0.0
-            },
-        );
-        let vi = wash.induced_velocity_m_per_s;
-
-        // Fuselage.
-        let fus_out: FuselageOutput = self.fuselage.evaluate(
-            v_air
-                + omega_b.cross(&self.r_fuselage_m)
-                + wash.fuselage.velocity_increment_m_per_s(vi),
-            rho,
-        );
-        let fus_loads = if comp.fuselage {
-            fus_out.loads_at_reference.applied_at(self.r_fuselage_m)
-        } else {
-            Loads::default()
-        };
-
-        // Empennage.
-        let airspeed = v_air.norm();
-        let veq_kt =
-            airspeed * (rho / crate::atmosphere::rho_sea_level_kg_per_m3()).sqrt() / KT_TO_M_PER_S;
-        let incidence_deg = self.empennage.schedule.incidence_deg(
-            veq_kt,
-            u.sticks.collective,
-            b.q / DEG_TO_RAD,
-            acc.specific_force_body_m_per_s2.y / G0_M_PER_S2,
-        );
-        let emp_out: EmpennageOutput = self.empennage.evaluate(
-            &self.interference,
-            v_air,
-            omega_b,
-            self.r_stabilator_m,
-            self.r_fin_m,
-            &wash,
-            incidence_deg,
-            rho,
-        );
-        let (stab_loads, fin_loads) = if comp.empennage {
-            Empennage::loads_about_cg(&emp_out, self.r_stabilator_m, self.r_fin_m)
-        } else {
-            (Loads::default(), Loads::default())
-        };
-
-        // Tail rotor: in the fin's q ratio and sidewash, the fuselage downwash and the main-rotor
-        // wash at the fuselage (GenHel).
-        let (alpha_wf, psi_wf) = crate::fuselage::alpha_psi_deg(v_air);
-        let eta = self.interference.fin_q_ratio.eval(psi_wf).max(0.0).sqrt();
-        let sigma = self.interference.fin_sidewash_deg.eval(psi_wf) * DEG_TO_RAD;
-        let eps = self.interference.stab_downwash_deg.eval(alpha_wf) * DEG_TO_RAD;
-        let v_tr = Vec3::new(
-            v_air.x * eta,
-            (v_air.y - v_air.x * sigma) * eta,
-            (v_air.z - v_air.x * eps) * eta,
-        ) + wash.fuselage.velocity_increment_m_per_s(vi)
-            + omega_b.cross(&self.r_tail_rotor_m);
-        let omega_tr = omega_rotor * self.tail_rotor.gear_ratio;
-        let tr_out: TailRotorOutput = if comp.tail_rotor {
-            self.tail_rotor
-                .evaluate(v_tr, omega_tr, pitch.theta0_tr_rad, rho, airspeed)
-        } else {
-            TailRotorOutput::default()
-        };
-        let tr_loads = tr_out.loads_at_hub.applied_at(self.r_tail_rotor_m);
-
-        // Rigid body.
-        let airframe_mass = self.airframe_mass_kg(radius_m);
-        let mut body = self.airframe;
-        body.mass_kg = airframe_mass;
-        let gravity_force = c_nb * Vec3::new(0.0, 0.0, airframe_mass * G0_M_PER_S2);
-        let aero = mr_loads + tr_loads + fus_loads + stab_loads + fin_loads;
-        let (body_dot, specific_force) = body.derivatives(b, &aero, G0_M_PER_S2);
-        let omega_dot_body = Vec3::new(body_dot.p, body_dot.q, body_dot.r);
-
-        // Engine and rotor speed.
-        let load_torque = rotor_out.torque_nm
-            + self.tail_rotor.gear_ratio * tr_out.torque_nm
-            + self.config.accessory_power_w / omega_rotor.max(1.0);
-        let inertia = self.drive_inertia_kg_m2(radius_m);
-        let dr = 1e-3;
-        let inertia_rate = if radius_dot != 0.0 {
-            (self.rotor.polar_inertia_kg_m2(radius_m + dr)
-                - self.rotor.polar_inertia_kg_m2(radius_m - dr))
-                / (2.0 * dr)
-                * radius_dot
-        } else {
-            0.0
-        };
-        let engine_dot = if comp.engine {
-            self.engine.derivatives(
-                &x.engine,
-                u.sticks.throttle,
-                load_torque,
-                inertia,
-                inertia_rate,
-            )
-        } else {
-            EngineState::default()
-        };
-
-        let mut rotor_dot = rotor_out.state_dot;
-        rotor_dot.psi = omega_rotor;
-        let dx = VehicleState {
-            body: body_dot,
-            rotor: rotor_dot,
-            engine: engine_dot,
-        };
-
-        // Outputs.
-        let v_ned = c_nb.transpose() * b.velocity_body_m_per_s();
-        let (sp, cp) = b.psi.sin_cos();
-        let flap_stop_hit = rotor_out.flap_stop_hit
-            || x.rotor.beta.iter().any(|&beta| {
-                beta >= self.layout.flap_stop_up_rad || beta <= self.layout.flap_stop_down_rad
-            });
-        let gravity = Loads {
-            force_n: gravity_force,
-            moment_nm: Vec3::zeros(),
-        };
-        let out = VehicleOutputs {
-            thrust_n: rotor_out.thrust_n,
-            torque_nm: rotor_out.torque_nm,
-            power_induced_w: rotor_out.power_induced_w,
-            power_profile_w: rotor_out.power_profile_w,
-            power_total_w: rotor_out.power_total_w,
-            ct: rotor_out.ct,
-            radius_m,
-            radius_dot_m_per_s: radius_dot,
-            wake_skew_rad: rotor_out.wake_skew_rad,
-            induced_velocity_m_per_s: vi,
-            tail_rotor_thrust_n: tr_out.thrust_n,
-            tail_rotor_torque_nm: tr_out.torque_nm,
-            tail_rotor_power_w: tr_out.power_w,
-            tail_rotor_blade_pitch_rad: tr_out.theta_rad,
-            theta0_rad: pitch.theta0_rad,
-            theta1s_rad: pitch.theta1s_rad,
-            theta1c_rad: pitch.theta1c_rad,
-            theta0_tr_rad: pitch.theta0_tr_rad,
-            stabilator_incidence_rad: incidence_deg * DEG_TO_RAD,
-            beta0_rad: rotor_out.beta0_rad,
-            beta1s_rad: rotor_out.beta1s_rad,
-            beta1c_rad: rotor_out.beta1c_rad,
-            betad_rad: rotor_out.betad_rad,
-            beta0_dot_rad_per_s: rotor_out.beta0_dot,
-            beta1s_dot_rad_per_s: rotor_out.beta1s_dot,
-            beta1c_dot_rad_per_s: rotor_out.beta1c_dot,
-            betad_dot_rad_per_s: rotor_out.betad_dot,
-            lambda0: x.rotor.lambda[inflow::LAMBDA0],
-            lambda1s: x.rotor.lambda[inflow::LAMBDA1S],
-            lambda1c: x.rotor.lambda[inflow::LAMBDA1C],
-            airspeed_m_per_s: airspeed,
-            alpha_rad: v_air.z.atan2(v_air.x),
-            beta_rad: if airspeed > 1e-9 {
-                (v_air.y / airspeed).asin()
-            } else {
-                0.0
-            },
-            density_kg_per_m3: rho,
-            load_factor: -specific_force.z / G0_M_PER_S2,
-            ground_speed_longitudinal_m_per_s: v_ned.x * cp + v_ned.y * sp,
-            ground_speed_lateral_m_per_s: -v_ned.x * sp + v_ned.y * cp,
-            vertical_speed_up_m_per_s: -v_ned.z,
-            altitude_m,
-            specific_force_body_m_per_s2: specific_force,
-            omega_dot_body_rad_per_s2: omega_dot_body,
-            rotor_speed_rad_per_s: omega_rotor,
-            rotor_speed_dot_rad_per_s2: engine_dot.omega_rad_per_s,
-            engine_torque_nm: x.engine.engine_torque_nm,
-            engine_power_w: x.engine.engine_torque_nm * omega_rotor,
-            fuel_flow_kg_per_s: x.engine.fuel_flow_kg_per_s,
-            load_torque_nm: load_torque,
-            airframe_mass_kg: airframe_mass,
-            loads: LoadBreakdown {
-                main_rotor: mr_loads,
-                tail_rotor: tr_loads,
-                fuselage: fus_loads,
-                stabilator: stab_loads,
-                fin: fin_loads,
-                gravity,
-                total: aero + gravity,
-            },
-            radius_clamped,
-            flap_stop_hit,
-        };
-        (dx, out)
+        let air = self.air_data(&x.body, env);
+        self.rotor_inputs(x, acc, &air, &self.control_setting(u))
     }
 
     /// One fixed RK4 step of `dt` seconds; updates `acc` from the derivative at the end of the
