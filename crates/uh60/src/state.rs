@@ -172,3 +172,49 @@ const fn concat<const N: usize>(blocks: &[&[&'static str]]) -> [&'static str; N]
     assert!(k == N, "the blocks do not fill the vector");
     out
 }
+
+/// The two vectors as Markdown tables (index, block, name, unit), as `crates/uh60/docs/structure.md`
+/// prints them (a test keeps the document equal to this).
+#[must_use]
+pub fn markdown_tables() -> String {
+    fn table(blocks: &[(&str, Range<usize>)], names: &[&str], units: &[&str]) -> String {
+        let mut s = String::from("| index | block | name | unit |\n|---:|---|---|---|\n");
+        for (block, range) in blocks {
+            for i in range.clone() {
+                s.push_str(&format!(
+                    "| {i} | {block} | `{}` | {} |\n",
+                    names[i], units[i]
+                ));
+            }
+        }
+        s
+    }
+    let simulation = table(
+        &[
+            ("body", BODY),
+            ("rotor: azimuth", PSI_ROTOR..PSI_ROTOR + 1),
+            ("rotor: flap", BETA),
+            ("rotor: flap rate", BETA_DOT),
+            ("rotor: inflow", LAMBDA),
+            ("engine", ENGINE),
+        ],
+        &NAMES,
+        &UNITS,
+    );
+    let linear = table(
+        &[
+            ("body", linear::BODY),
+            ("flap (MBC)", linear::FLAP),
+            ("flap rate (MBC)", linear::FLAP_RATE),
+            ("inflow", linear::INFLOW),
+            ("engine", linear::ENGINE),
+        ],
+        &linear::NAMES,
+        &linear::UNITS,
+    );
+    format!(
+        "Simulation state (`VehicleState::to_vec`, {LEN} states):\n\n{simulation}\n\
+         Linear model state (`linearize::STATE_NAMES`, {} states):\n\n{linear}",
+        linear::LEN
+    )
+}

@@ -111,7 +111,7 @@ fn closed_form(op: &OperatingPoint) -> (CtDerivatives, CtDerivatives, f64, f64) 
 }
 
 /// Air velocity of the tail-rotor hub at the trim (body axes), built as GenHel builds it (and the
-/// vehicle: `vehicle.rs`, tail-rotor section): the CG air velocity with the fin q ratio on u and
+/// vehicle: `TailRotor::inflow_velocity_m_per_s`): the CG air velocity with the fin q ratio on u and
 /// w and the sidewash / downwash angles, plus the main-rotor wash at the fuselage (GenHel's EKXF /
 /// EKZF factors times the rotor's induced velocity) and the rotation term. The tables are the
 /// interference module's; nothing of the tail rotor's own code is used.

@@ -199,7 +199,7 @@ pub fn limits<M: FlightModel + ?Sized>(
     let mut out = Vec::new();
     let body_ok = a.body_converged();
     if !body_ok {
-        out.extend(stops(a, &body::options(opts)));
+        out.extend(stops(a, &body::options(opts), opts.bound_tolerance));
         if a.orbit.observed.flap_stop_hit {
             out.push(TrimLimit::FlapStop);
         }
@@ -213,12 +213,12 @@ pub fn limits<M: FlightModel + ?Sized>(
     if !engine_in_equilibrium(a, opts) {
         let (lo, hi) = CONTROL_TRAVEL_PCT;
         let throttle = a.inputs.sticks.throttle;
-        if throttle >= hi - 1e-9 {
+        if throttle >= hi - opts.bound_tolerance {
             out.push(TrimLimit::Power {
                 required_w: a.orbit.observed.load_power_w,
                 available_w: model.power_available_w(&atmosphere(&a.request)),
             });
-        } else if throttle <= lo + 1e-9 {
+        } else if throttle <= lo + opts.bound_tolerance {
             out.push(TrimLimit::ControlStop {
                 control: Control::Throttle,
                 stop: Stop::Low,
@@ -265,16 +265,16 @@ fn scaled_residuals<'a>(
 }
 
 /// Controls and angles at their bounds where the last Newton step points beyond them.
-fn stops(a: &Attempt, body_opts: &NewtonOptions) -> Vec<TrimLimit> {
+fn stops(a: &Attempt, body_opts: &NewtonOptions, tolerance: f64) -> Vec<TrimLimit> {
     let Some(target) = &a.body.newton_target else {
         return Vec::new();
     };
     let mut out = Vec::new();
     for (j, &wanted) in target.iter().enumerate().take(unknown::LEN) {
         let (lo, hi) = (body_opts.lower[j], body_opts.upper[j]);
-        let stop = if a.x[j] <= lo + 1e-9 && wanted < lo {
+        let stop = if a.x[j] <= lo + tolerance && wanted < lo {
             Stop::Low
-        } else if a.x[j] >= hi - 1e-9 && wanted > hi {
+        } else if a.x[j] >= hi - tolerance && wanted > hi {
             Stop::High
         } else {
             continue;

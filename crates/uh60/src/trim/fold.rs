@@ -99,7 +99,7 @@ pub fn walk<M: FlightModel + ?Sized>(
     let target = req.airspeed_m_per_s;
     let top = super::model::CONTROL_TRAVEL_PCT.1;
     let vmax = target
-        + 2.0
+        + opts.fold_airspeed_margin_steps
             * opts
                 .continuation_step_m_per_s
                 .max(opts.fold_max_airspeed_step_m_per_s);

@@ -167,6 +167,11 @@ pub enum TrimLimit {
 /// trim curve is not explained by a limit and the refusal stays a solver failure.
 pub const NEAR_LIMIT_FRACTION: f64 = 0.9;
 
+/// A control stop's message gives the linear estimate of the control the equilibrium needs when
+/// it is within this of the stop, %; beyond, half the travel away, the estimate says only
+/// "further" and is not printed.
+const LINEAR_ESTIMATE_SHOWN_WITHIN_PCT: f64 = 50.0;
+
 impl TrimLimit {
     /// The end of level flight at `end` (the farthest equilibrium: airspeed, collective %) and
     /// `powered` (the farthest whole trim: airspeed, load power W), if either power or the
@@ -232,7 +237,7 @@ impl fmt::Display for TrimLimit {
                     control.stop_name(*stop)
                 )?;
                 // A linear estimate far outside the travel says only "further".
-                if (wanted_pct - value_pct).abs() <= 50.0 {
+                if (wanted_pct - value_pct).abs() <= LINEAR_ESTIMATE_SHOWN_WITHIN_PCT {
                     write!(
                         f,
                         ": the equilibrium needs {wanted_pct:.1} % (linear estimate)"

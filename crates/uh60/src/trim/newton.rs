@@ -4,6 +4,11 @@
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
+/// Singular values of the scaled Jacobian at or below this are dropped from the least-squares step
+/// of a non-square system (residuals scaled by their tolerances are of order 1 near the solution,
+/// so 1e-12 leaves out only directions the residuals do not see).
+const SVD_EPS: f64 = 1e-12;
+
 /// Settings of [`solve`]; every vector has one entry per unknown (or per residual).
 #[derive(Debug, Clone, PartialEq)]
 pub struct NewtonOptions {
@@ -158,7 +163,7 @@ pub fn solve<E>(
         let dx = if m == n {
             jac.clone().lu().solve(&rhs)
         } else {
-            jac.clone().svd(true, true).solve(&rhs, 1e-12).ok()
+            jac.clone().svd(true, true).solve(&rhs, SVD_EPS).ok()
         };
         let Some(mut dx) = dx.filter(|d| d.iter().all(|v| v.is_finite())) else {
             return Ok(report(

@@ -102,6 +102,16 @@ pub struct TrimOptions {
     pub engine_scale_floor: f64,
     /// Floor of the engine torque's largest step, N m (1 N m: against a zero starting torque).
     pub engine_torque_step_floor_nm: f64,
+    /// An unknown within this of its bound is on it when the limits are named (a control at its
+    /// stop, an attitude at [`Self::angle_bound_rad`], the throttle at full or idle), in the
+    /// unknown's unit (% or rad). 1e-9: the Newton iteration clamps an iterate to the bound
+    /// exactly; this absorbs only round-off, far below any step.
+    pub bound_tolerance: f64,
+    /// The collective walk across a fold bounds its airspeed unknown at the request plus this many
+    /// of the larger of [`Self::continuation_step_m_per_s`] and
+    /// [`Self::fold_max_airspeed_step_m_per_s`]. 2: room for the last step to pass the request,
+    /// and a bound on a walk that runs away in airspeed.
+    pub fold_airspeed_margin_steps: f64,
 }
 
 impl Default for TrimOptions {
@@ -138,6 +148,8 @@ impl Default for TrimOptions {
             engine_max_relative_step: 0.5,
             engine_scale_floor: 1e-3,
             engine_torque_step_floor_nm: 1.0,
+            bound_tolerance: 1e-9,
+            fold_airspeed_margin_steps: 2.0,
         }
     }
 }

@@ -1,7 +1,9 @@
 //! The assembled vehicle as a [`FlightModel`]: conversions between the flat state and the
 //! vehicle's own types; no physics here.
 
-use super::model::{Atmosphere, FlightModel, FlightState, HubAcceleration, Inputs, Observed};
+use super::model::{
+    Atmosphere, FlightModel, FlightState, HubAcceleration, Inputs, Observed, ENGINE_LEN,
+};
 use crate::engine::EngineState;
 use crate::rigid_body::BodyState;
 use crate::vehicle::{AccelEstimate, Controls, Environment, RotorModel, Vehicle, VehicleState};
@@ -91,7 +93,7 @@ impl<R: RotorModel> FlightModel for Vehicle<R> {
         self.rotor_layout().omega_nominal_rad_per_s
     }
 
-    fn engine_guess(&self) -> ([f64; 3], f64) {
+    fn engine_guess(&self) -> ([f64; ENGINE_LEN], f64) {
         // About the study's 40 kt power (1,200 hp main rotor plus tail rotor and accessories).
         self.engine_for_load(
             self.nominal_rotor_speed_rad_per_s(),
@@ -99,7 +101,7 @@ impl<R: RotorModel> FlightModel for Vehicle<R> {
         )
     }
 
-    fn engine_for_load(&self, omega_rad_per_s: f64, load_power_w: f64) -> ([f64; 3], f64) {
+    fn engine_for_load(&self, omega_rad_per_s: f64, load_power_w: f64) -> ([f64; ENGINE_LEN], f64) {
         let e = self.engine().steady_state(omega_rad_per_s, load_power_w);
         (
             e.to_array(),

@@ -89,8 +89,8 @@ pub trait RotorModel {
     /// Polar inertia of all blades about the shaft at a span, kg m^2.
     fn polar_inertia_kg_m2(&self, radius_m: f64) -> f64;
     /// Rate of that inertia while the span changes at `radius_dot_m_per_s`, kg m^2/s (the drive
-    /// train's `-dJ/dt Omega` torque): a central difference over 1 mm of span (exact to round-off
-    /// for the blade's quadratic-in-span inertia), zero at a fixed span.
+    /// train's `-dJ/dt Omega` torque): by default a central difference over 1 mm of span times the
+    /// span rate, zero at a fixed span.
     fn polar_inertia_rate_kg_m2_per_s(&self, radius_m: f64, radius_dot_m_per_s: f64) -> f64 {
         const DR_M: f64 = 1e-3;
         if radius_dot_m_per_s != 0.0 {
