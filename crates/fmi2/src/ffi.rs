@@ -15,7 +15,7 @@ use crate::logging::{LogCategory, Logger};
 use crate::model::{InstanceContext, Model};
 use crate::resource;
 use crate::snapshot;
-use crate::state::{Function, State};
+use crate::state::{Api, Function, State};
 use crate::types::*;
 use crate::variables::{VarType, VariableIndex};
 use std::ffi::{c_char, CStr};
@@ -32,7 +32,7 @@ struct FmuState {
     image: Vec<u8>,
 }
 
-fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
+pub(crate) fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
     if p.is_null() {
         None
     } else {
@@ -42,7 +42,7 @@ fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
 }
 
 /// A slice of `n` elements at `p`; never built from NULL. `None` for NULL with `n > 0`.
-unsafe fn slice_in<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn slice_in<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null() {
@@ -53,7 +53,7 @@ unsafe fn slice_in<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     }
 }
 
-unsafe fn slice_out<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(crate) unsafe fn slice_out<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if p.is_null() {
@@ -65,7 +65,7 @@ unsafe fn slice_out<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
 }
 
 /// Run `body` on the instance after the permission check, inside `catch_unwind`.
-unsafe fn with_instance<M: Model>(
+pub(crate) unsafe fn with_instance<M: Model>(
     c: fmi2Component,
     f: Function,
     body: impl FnOnce(&mut Instance<M>) -> fmi2Status,
@@ -89,7 +89,7 @@ unsafe fn with_instance<M: Model>(
         }
         // Verbose: every call, by name and state (formatted only when on, into the logger's
         // buffer: no allocation).
-        let (name, state) = (f.name(), inst.state.name());
+        let (name, state) = (inst.fname(f), inst.state.name());
         inst.logger
             .log_fmt(LogCategory::All, format_args!("{name} in state {state}"));
         body(inst)
@@ -101,7 +101,7 @@ unsafe fn with_instance<M: Model>(
         inst.state = State::Error;
         inst.logger.error(&format!(
             "{}: internal error (panic: {text}); the instance is now in the Error state",
-            f.name()
+            inst.fname(f)
         ));
         fmi2Status::Error
     })
@@ -174,16 +174,6 @@ pub unsafe fn instantiate<M: Model>(
             }
             None => return refuse("the GUID is NULL or not UTF-8"),
         }
-        let variables = match VariableIndex::new(M::VARIABLES) {
-            Ok(v) => v,
-            Err((a, b)) => {
-                return refuse(&format!(
-                    "the model's variable table gives '{}' and '{}' the same {:?} value \
-                     reference {}",
-                    a.name, b.name, a.ty, a.vr
-                ))
-            }
-        };
         let location = if fmu_resource_location.is_null() {
             None
         } else {
@@ -204,44 +194,70 @@ pub unsafe fn instantiate<M: Model>(
                 "fmi2Instantiate: no usable resources folder ({given})"
             ));
         }
-        let ctx = InstanceContext {
-            instance_name: name.to_owned(),
-            resource_dir,
-        };
-        let logger = early;
-        let model = match catch_unwind(AssertUnwindSafe(|| M::instantiate(&ctx, &logger))) {
-            Ok(Ok(m)) => m,
-            Ok(Err(e)) => {
-                logger.error(&format!(
-                    "fmi2Instantiate: the model could not be built: {}",
-                    e.message()
-                ));
-                return ptr::null_mut();
-            }
-            Err(p) => {
-                logger.error(&format!(
-                    "fmi2Instantiate: the model could not be built (panic: {})",
-                    panic_text(p.as_ref())
-                ));
-                return ptr::null_mut();
-            }
-        };
-        logger.debug(&format!(
-            "fmi2Instantiate: instance '{name}' of {}",
-            M::MODEL_IDENTIFIER
-        ));
-        let inst = Instance::new(
-            model,
-            ctx,
-            M::GUID.to_owned(),
-            location,
-            callbacks,
-            logger,
-            variables,
-        );
-        Box::into_raw(Box::new(inst)).cast()
+        new_instance::<M>(early, name, location, resource_dir, Api::Fmi2)
     }));
     result.unwrap_or(ptr::null_mut())
+}
+
+/// The instance behind a checked instantiation (either API): the variable index, the model built
+/// from its start values (a refusal or a panic logged), boxed as the C handle; NULL on failure.
+pub(crate) fn new_instance<M: Model>(
+    logger: Logger,
+    name: &str,
+    location: Option<String>,
+    resource_dir: Option<std::path::PathBuf>,
+    api: Api,
+) -> *mut std::ffi::c_void {
+    let f = Function::Instantiate.name_in(api);
+    let variables = match VariableIndex::new(M::VARIABLES) {
+        Ok(v) => v,
+        Err((a, b)) => {
+            logger.error(&format!(
+                "{f}: the model's variable table gives '{}' and '{}' the same {} value \
+                 reference {}; no instance created",
+                a.name,
+                b.name,
+                api.type_name(a.ty),
+                a.vr
+            ));
+            return ptr::null_mut();
+        }
+    };
+    let ctx = InstanceContext {
+        instance_name: name.to_owned(),
+        resource_dir,
+    };
+    let model = match catch_unwind(AssertUnwindSafe(|| M::instantiate(&ctx, &logger))) {
+        Ok(Ok(m)) => m,
+        Ok(Err(e)) => {
+            logger.error(&format!(
+                "{f}: the model could not be built: {}",
+                e.message()
+            ));
+            return ptr::null_mut();
+        }
+        Err(p) => {
+            logger.error(&format!(
+                "{f}: the model could not be built (panic: {})",
+                panic_text(p.as_ref())
+            ));
+            return ptr::null_mut();
+        }
+    };
+    logger.debug(&format!(
+        "{f}: instance '{name}' of {}",
+        M::MODEL_IDENTIFIER
+    ));
+    let inst = Instance::new(
+        model,
+        ctx,
+        M::GUID.to_owned(),
+        location,
+        api,
+        logger,
+        variables,
+    );
+    Box::into_raw(Box::new(inst)).cast()
 }
 
 /// `fmi2FreeInstance`: drops the instance (NULL is ignored); a panic in the model's drop is caught.
@@ -346,51 +362,81 @@ macro_rules! arrays_or_refuse {
     }};
 }
 
-/// `fmi2GetReal` of `nvr` values; unknown value references or ones of another type are refused with
-/// fmi2Error before the model is asked.
-pub unsafe fn get_real<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    let f = Function::GetReal;
-    with_instance::<M>(c, f, |inst| {
-        let (vrs, out) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_out);
-        inst.get_values(f, VarType::Real, vrs, out, |m, r| m.get_real(r))
-    })
+/// One typed get and one typed set, each checking its arrays and forwarding to the instance
+/// with the model's accessor (and the C representation's conversion, for Booleans).
+macro_rules! typed_access {
+    (
+        $(#[$get_doc:meta])* $get:ident, $get_f:ident,
+        $(#[$set_doc:meta])* $set:ident, $set_f:ident,
+        $ty:ident, $c:ty,
+        get: |$m:ident, $r:ident| $read:expr,
+        set: |$mm:ident, $rr:ident, $v:ident, $log:ident| $write:expr $(,)?
+    ) => {
+        $(#[$get_doc])*
+        pub unsafe fn $get<M: Model>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *mut $c,
+        ) -> fmi2Status {
+            let f = Function::$get_f;
+            with_instance::<M>(c, f, |inst| {
+                let (vrs, out) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_out);
+                inst.get_values(f, VarType::$ty, vrs, out, |$m: &M, $r| $read)
+            })
+        }
+
+        $(#[$set_doc])*
+        pub unsafe fn $set<M: Model>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *const $c,
+        ) -> fmi2Status {
+            let f = Function::$set_f;
+            with_instance::<M>(c, f, |inst| {
+                let (vrs, values) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_in);
+                inst.set_values(f, VarType::$ty, vrs, values, |$mm: &mut M, $rr, $v, $log| {
+                    $write
+                })
+            })
+        }
+    };
 }
 
-/// `fmi2GetInteger` of `nvr` values.
-pub unsafe fn get_integer<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
-    let f = Function::GetInteger;
-    with_instance::<M>(c, f, |inst| {
-        let (vrs, out) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_out);
-        inst.get_values(f, VarType::Integer, vrs, out, |m, r| m.get_integer(r))
-    })
-}
+typed_access!(
+    /// `fmi2GetReal` of `nvr` values; unknown value references or ones of another type are
+    /// refused with fmi2Error before the model is asked.
+    get_real, GetReal,
+    /// `fmi2SetReal` of `nvr` values; writes the standard forbids in the current state (an
+    /// output, a calculated parameter, a fixed parameter after initialisation) are refused with
+    /// fmi2Error, values the model refuses keep the old value.
+    set_real, SetReal,
+    Real, fmi2Real,
+    get: |m, r| m.get_real(r),
+    set: |m, r, v, log| m.set_real(r, v, log),
+);
 
-/// `fmi2GetBoolean` of `nvr` values (written as `FMI2_TRUE` / `FMI2_FALSE`).
-pub unsafe fn get_boolean<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    let f = Function::GetBoolean;
-    with_instance::<M>(c, f, |inst| {
-        let (vrs, out) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_out);
-        inst.get_values(f, VarType::Boolean, vrs, out, |m, r| {
-            m.get_boolean(r)
-                .map(|b| if b { FMI2_TRUE } else { FMI2_FALSE })
-        })
-    })
-}
+typed_access!(
+    /// `fmi2GetInteger` of `nvr` values.
+    get_integer, GetInteger,
+    /// `fmi2SetInteger` of `nvr` values (rules as [`set_real`]).
+    set_integer, SetInteger,
+    Integer, fmi2Integer,
+    get: |m, r| m.get_integer(r),
+    set: |m, r, v, log| m.set_integer(r, v, log),
+);
+
+typed_access!(
+    /// `fmi2GetBoolean` of `nvr` values (written as `FMI2_TRUE` / `FMI2_FALSE`).
+    get_boolean, GetBoolean,
+    /// `fmi2SetBoolean` of `nvr` values (any non-zero value is true, C truthiness, not only
+    /// fmi2True).
+    set_boolean, SetBoolean,
+    Boolean, fmi2Boolean,
+    get: |m, r| m.get_boolean(r).map(|b| if b { FMI2_TRUE } else { FMI2_FALSE }),
+    set: |m, r, v, log| m.set_boolean(r, v != 0, log),
+);
 
 /// `fmi2GetString` of `nvr` values; the strings are owned by the instance and stay valid until its
 /// next fmi2GetString or fmi2FreeInstance.
@@ -404,57 +450,6 @@ pub unsafe fn get_string<M: Model>(
     with_instance::<M>(c, f, |inst| {
         let (vrs, out) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_out);
         inst.get_strings(vrs, out)
-    })
-}
-
-/// `fmi2SetReal` of `nvr` values; writes the standard forbids in the current state (an output, a
-/// calculated parameter, a fixed parameter after initialisation) are refused with fmi2Error, values
-/// the model refuses keep the old value.
-pub unsafe fn set_real<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Real,
-) -> fmi2Status {
-    let f = Function::SetReal;
-    with_instance::<M>(c, f, |inst| {
-        let (vrs, values) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_in);
-        inst.set_values(f, VarType::Real, vrs, values, |m, r, v, log| {
-            m.set_real(r, v, log)
-        })
-    })
-}
-
-/// `fmi2SetInteger` of `nvr` values (rules as [`set_real`]).
-pub unsafe fn set_integer<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Integer,
-) -> fmi2Status {
-    let f = Function::SetInteger;
-    with_instance::<M>(c, f, |inst| {
-        let (vrs, values) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_in);
-        inst.set_values(f, VarType::Integer, vrs, values, |m, r, v, log| {
-            m.set_integer(r, v, log)
-        })
-    })
-}
-
-/// `fmi2SetBoolean` of `nvr` values (any non-zero value is true).
-pub unsafe fn set_boolean<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Boolean,
-) -> fmi2Status {
-    let f = Function::SetBoolean;
-    with_instance::<M>(c, f, |inst| {
-        let (vrs, values) = arrays_or_refuse!(inst, f, vr, nvr, value, slice_in);
-        // Any non-zero value is true (C truthiness), not only fmi2True.
-        inst.set_values(f, VarType::Boolean, vrs, values, |m, r, v, log| {
-            m.set_boolean(r, v != 0, log)
-        })
     })
 }
 
@@ -720,6 +715,30 @@ fn unsupported_kind<M: Model>(inst: &Instance<M>, f: Function, kind: fmi2StatusK
     fmi2Status::Discard
 }
 
+/// A status query: `value` checked, then written with what `known` answers for `kind`, or
+/// fmi2Discard for a kind the layer does not provide.
+unsafe fn status_query<M: Model, T>(
+    c: fmi2Component,
+    f: Function,
+    kind: fmi2StatusKind,
+    value: *mut T,
+    known: impl FnOnce(&Instance<M>, fmi2StatusKind) -> Option<T>,
+) -> fmi2Status {
+    with_instance::<M>(c, f, |inst| {
+        if value.is_null() {
+            return inst.refuse(f, "value is NULL");
+        }
+        match known(inst, kind) {
+            Some(v) => {
+                // SAFETY: non-NULL pointer to the master's variable.
+                unsafe { *value = v };
+                fmi2Status::Ok
+            }
+            None => unsupported_kind(inst, f, kind),
+        }
+    })
+}
+
 /// `fmi2GetStatus`: fmi2Discard for every kind (its kinds concern pending steps, and steps never
 /// return fmi2Pending).
 pub unsafe fn get_status<M: Model>(
@@ -727,13 +746,7 @@ pub unsafe fn get_status<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    let f = Function::GetStatus;
-    with_instance::<M>(c, f, |inst| {
-        if value.is_null() {
-            return inst.refuse(f, "value is NULL");
-        }
-        unsupported_kind(inst, f, kind)
-    })
+    status_query::<M, _>(c, Function::GetStatus, kind, value, |_, _| None)
 }
 
 /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime`, s, the time a discarded step stopped at (the
@@ -743,18 +756,8 @@ pub unsafe fn get_real_status<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    let f = Function::GetRealStatus;
-    with_instance::<M>(c, f, |inst| {
-        if value.is_null() {
-            return inst.refuse(f, "value is NULL");
-        }
-        if kind == FMI2_LAST_SUCCESSFUL_TIME {
-            // SAFETY: non-NULL pointer to the master's variable.
-            unsafe { *value = inst.last_successful_time };
-            fmi2Status::Ok
-        } else {
-            unsupported_kind(inst, f, kind)
-        }
+    status_query::<M, _>(c, Function::GetRealStatus, kind, value, |inst, k| {
+        (k == FMI2_LAST_SUCCESSFUL_TIME).then_some(inst.last_successful_time)
     })
 }
 
@@ -764,13 +767,7 @@ pub unsafe fn get_integer_status<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    let f = Function::GetIntegerStatus;
-    with_instance::<M>(c, f, |inst| {
-        if value.is_null() {
-            return inst.refuse(f, "value is NULL");
-        }
-        unsupported_kind(inst, f, kind)
-    })
+    status_query::<M, _>(c, Function::GetIntegerStatus, kind, value, |_, _| None)
 }
 
 /// `fmi2GetBooleanStatus`: `fmi2Terminated`, true when the model asked the master to stop; other
@@ -780,24 +777,12 @@ pub unsafe fn get_boolean_status<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    let f = Function::GetBooleanStatus;
-    with_instance::<M>(c, f, |inst| {
-        if value.is_null() {
-            return inst.refuse(f, "value is NULL");
-        }
-        if kind == FMI2_TERMINATED {
-            // SAFETY: non-NULL pointer to the master's variable.
-            unsafe {
-                *value = if inst.terminated {
-                    FMI2_TRUE
-                } else {
-                    FMI2_FALSE
-                }
-            };
-            fmi2Status::Ok
+    status_query::<M, _>(c, Function::GetBooleanStatus, kind, value, |inst, k| {
+        (k == FMI2_TERMINATED).then_some(if inst.terminated {
+            FMI2_TRUE
         } else {
-            unsupported_kind(inst, f, kind)
-        }
+            FMI2_FALSE
+        })
     })
 }
 
@@ -807,11 +792,5 @@ pub unsafe fn get_string_status<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    let f = Function::GetStringStatus;
-    with_instance::<M>(c, f, |inst| {
-        if value.is_null() {
-            return inst.refuse(f, "value is NULL");
-        }
-        unsupported_kind(inst, f, kind)
-    })
+    status_query::<M, _>(c, Function::GetStringStatus, kind, value, |_, _| None)
 }

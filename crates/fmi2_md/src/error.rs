@@ -71,11 +71,12 @@ pub enum ValidationError {
     /// Two variables share a name.
     #[error("variable name `{0}` is used twice")]
     DuplicateName(String),
-    /// Two variables of the same type share a value reference (FMI 2.0 allows this only for
-    /// aliases, which the project does not declare).
-    #[error("`{second}` reuses {ty} value reference {vr} of `{first}`")]
+    /// Two variables share a value reference. FMI 2.0 allows that only for aliases of one type,
+    /// which the project does not declare; FMI 3.0 requires value references unique across all
+    /// types, and the same table writes both descriptions.
+    #[error("`{second}` ({ty}) reuses value reference {vr} of `{first}`")]
     DuplicateValueReference {
-        /// The variables' type: `Real`, `Integer`, `Boolean` or `String`.
+        /// The second variable's type: `Real`, `Integer`, `Boolean` or `String`.
         ty: &'static str,
         /// The shared value reference.
         vr: u32,
@@ -83,6 +84,17 @@ pub enum ValidationError {
         first: String,
         /// The variable that reuses it.
         second: String,
+    },
+    /// A variable uses the value reference the FMI 3.0 description gives the independent
+    /// variable `time` ([`crate::TIME_VALUE_REFERENCE`]).
+    #[error(
+        "`{name}` uses value reference {vr}, reserved for FMI 3.0's independent variable `time`"
+    )]
+    ReservedValueReference {
+        /// The variable.
+        name: String,
+        /// Its value reference.
+        vr: u32,
     },
     /// Two names give the same generated Rust constant ([`crate::naming::const_ident`]:
     /// `a.bC` and `a_b.c` both give `A_B_C`).
@@ -172,6 +184,24 @@ pub enum ValidationError {
         name: String,
         /// `min/max` or `unit/displayUnit`.
         field: &'static str,
+    },
+    /// A variable's `field` is not a Rust place (snake-case identifiers joined by `.`, optionally
+    /// indexed by a literal).
+    #[error(
+        "`{name}`: field `{field}` is not a Rust place such as `settings.limits.rate_m_per_s`"
+    )]
+    BadField {
+        /// The variable.
+        name: String,
+        /// The field as written.
+        field: String,
+    },
+    /// A String variable names a `field`: strings are copied in and out by the model's own
+    /// accessors, not through a place.
+    #[error("`{name}`: a String variable cannot name a `field`")]
+    FieldOnString {
+        /// The variable.
+        name: String,
     },
     /// A variable's unit has no `[[units]]` entry in the table.
     #[error("`{name}`: unit `{unit}` is not defined in [[units]]")]
