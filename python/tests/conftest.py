@@ -8,6 +8,7 @@ import pytest
 
 from harness.fmi2 import UnpackedFmu, unpack_fmu
 from harness.paths import DIST_DIR, dist_fmus
+from harness.runner import require_ssp
 
 PACK_HINT = (
     "run `cargo run --release --bin pack` from the repository root (scripts/test-all.sh does)"
@@ -39,9 +40,29 @@ def demo_ssp() -> Path:
 
 
 @pytest.fixture(scope="session")
+def ssp() -> Path:
+    """The closed-loop system the scenario runner flies (SpanMorphClosedLoop.ssp)."""
+    return require_ssp()
+
+
+@pytest.fixture(scope="session")
 def actuator(actuator_fmu: Path, tmp_path_factory: pytest.TempPathFactory) -> UnpackedFmu:
     """The actuator FMU unzipped once per session (for the raw ctypes tests)."""
     return unpack_fmu(actuator_fmu, tmp_path_factory.mktemp("SpanActuator"))
+
+
+@pytest.fixture(scope="module")
+def uh60(tmp_path_factory: pytest.TempPathFactory) -> UnpackedFmu:
+    """The vehicle FMU unzipped once per test module (for the raw ctypes tests: each module
+    loads its own copy of the library)."""
+    return unpack_fmu(require(DIST_DIR / "SpanMorphUH60.fmu"), tmp_path_factory.mktemp("uh60"))
+
+
+@pytest.fixture(scope="module")
+def fcs(tmp_path_factory: pytest.TempPathFactory) -> UnpackedFmu:
+    """The controller FMU unzipped once per test module (for the raw ctypes tests)."""
+    fmu = require(DIST_DIR / "DynamicInversionFCS.fmu")
+    return unpack_fmu(fmu, tmp_path_factory.mktemp("DynamicInversionFCS"))
 
 
 @pytest.fixture(scope="module")

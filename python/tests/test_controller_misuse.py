@@ -12,44 +12,22 @@ import re
 from pathlib import Path
 
 import pytest
-from conftest import require
 
-from harness.fmi2 import ERROR, OK, STATUS_NAMES, UnpackedFmu, unpack_fmu
-from harness.paths import DIST_DIR
-from harness.subproc import ChildFailed, describe, run_module
-
-
-@pytest.fixture(scope="module")
-def fcs(tmp_path_factory) -> UnpackedFmu:
-    fmu = require(DIST_DIR / "DynamicInversionFCS.fmu")
-    return unpack_fmu(fmu, tmp_path_factory.mktemp("DynamicInversionFCS"))
+from harness import cases
+from harness.cases import assert_error_logged, error_messages
+from harness.fmi2 import ERROR, OK, STATUS_NAMES, UnpackedFmu
 
 
-def run_case(case: str, fmu: UnpackedFmu, tmp_path: Path, arg: str | None = None) -> dict:
-    out = tmp_path / "out.json"
-    args = [case, str(fmu.root), "--out", str(out), *(["--arg", arg] if arg is not None else [])]
-    proc = run_module("harness.controller_cases", args)
-    if proc.returncode != 0:
-        raise ChildFailed(describe(proc))
-    return json.loads(out.read_text())
-
-
-def errors(result: dict) -> list[str]:
-    return [r["message"] for r in result["log"] if r["status"] >= ERROR]
-
-
-def assert_logged(result: dict, pattern: str) -> None:
-    messages = errors(result)
-    assert any(re.search(pattern, m, re.IGNORECASE) for m in messages), (
-        f"no error message matches {pattern!r}: {messages}"
-    )
+def run_case(case: str, fcs: UnpackedFmu, tmp_path: Path, arg: str | None = None) -> dict:
+    args = ["--arg", arg] if arg is not None else []
+    return cases.run_case("harness.controller_cases", case, fcs, tmp_path, *args)
 
 
 @pytest.mark.parametrize("name", ["command.verticalSpeed", "command.yawRate"])
 def test_nan_command_refused_state_untouched(fcs, tmp_path, name: str) -> None:
     r = run_case("nan_command", fcs, tmp_path, name)
     assert r["status"] == ERROR, f"expected fmi2Error, got {STATUS_NAMES[r['status']]}"
-    assert_logged(r, re.escape(name))
+    assert_error_logged(r, re.escape(name))
     assert not math.isnan(r["after"]) and r["after"] == r["before"], "the NaN was stored"
     # Untouched: every output (sticks, references, errors, pseudo-commands) equals that of a
     # twin that never saw the NaN (same inputs, same steps, same code: bit-for-bit).
@@ -59,7 +37,7 @@ def test_nan_command_refused_state_untouched(fcs, tmp_path, name: str) -> None:
 def test_fixed_parameter_after_init_refused(fcs, tmp_path) -> None:
     r = run_case("fixed_after_init", fcs, tmp_path)
     assert r["status"] == ERROR, f"expected fmi2Error, got {STATUS_NAMES[r['status']]}"
-    assert_logged(r, r"heave\.compensator")
+    assert_error_logged(r, r"heave\.compensator")
     assert r["after"] == r["before"] == 2, "the fixed parameter changed after initialisation"
 
 
@@ -69,7 +47,7 @@ def test_heave_compensator_3_refused(fcs, tmp_path) -> None:
         f"heave.compensator = 3 accepted: set {STATUS_NAMES[r['set_status']]}, "
         f"initialisation {[STATUS_NAMES[s] for s in r['init_statuses']]}"
     )
-    assert_logged(r, r"heave\.compensator|compensator.*3|\b3\b")
+    assert_error_logged(r, r"heave\.compensator|compensator.*3|\b3\b")
 
 
 @pytest.mark.parametrize(
@@ -81,7 +59,7 @@ def test_missing_model_file_gives_error_naming_it(fcs, tmp_path, file: str) -> N
     r = run_case("model_file", fcs, tmp_path, file)
     assert r["set_status"] == OK, "model.file may be set before initialisation"
     assert r["status"] == ERROR, f"expected fmi2Error, got {STATUS_NAMES[r['status']]}"
-    assert_logged(r, re.escape(file))
+    assert_error_logged(r, re.escape(file))
 
 
 def test_wrong_model_file_gives_error_naming_it(fcs, tmp_path) -> None:
@@ -96,7 +74,7 @@ def test_wrong_model_file_gives_error_naming_it(fcs, tmp_path) -> None:
     for path in [wrong_shape, not_json]:
         r = run_case("model_file", fcs, tmp_path, str(path))
         assert r["status"] == ERROR, f"{path.name}: expected fmi2Error"
-        assert_logged(r, re.escape(str(path)))
+        assert_error_logged(r, re.escape(str(path)))
 
 
 def test_own_model_file_accepted(fcs, tmp_path) -> None:
@@ -104,6 +82,6 @@ def test_own_model_file_accepted(fcs, tmp_path) -> None:
     copy = tmp_path / "my_model.json"
     copy.write_text((fcs.root / "resources" / "inversion_40kt.json").read_text())
     r = run_case("model_file", fcs, tmp_path, str(copy))
-    assert r["status"] == OK, errors(r)
+    assert r["status"] == OK, error_messages(r)
     hover = run_case("model_file", fcs, tmp_path, "inversion_hover.json")
-    assert hover["status"] == OK, errors(hover)
+    assert hover["status"] == OK, error_messages(hover)

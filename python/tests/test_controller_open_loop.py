@@ -20,21 +20,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import require
 
-from harness.fmi2 import UnpackedFmu, unpack_fmu
-from harness.paths import DIST_DIR
-from harness.subproc import ChildFailed, describe, run_module
+from harness.cases import run_case
+from harness.fmi2 import UnpackedFmu
 
 STATES = ["u", "v", "w", "p", "q", "r", "phi", "theta"]
 CONTROLS = ["lat", "long", "coll", "ped"]  # the vehicle linearisation's names
 STICK_OF = {"coll": "stick.collective", "ped": "pedal"}
-
-
-@pytest.fixture(scope="module")
-def fcs(tmp_path_factory) -> UnpackedFmu:
-    fmu = require(DIST_DIR / "DynamicInversionFCS.fmu")
-    return unpack_fmu(fmu, tmp_path_factory.mktemp("DynamicInversionFCS"))
 
 
 def control_matrix(fcs: UnpackedFmu) -> tuple[np.ndarray, np.ndarray]:
@@ -74,15 +66,8 @@ def held_inputs(fcs: UnpackedFmu) -> dict[str, float]:
 
 
 def run_step(fcs: UnpackedFmu, tmp_path: Path, name: str, value: float) -> dict:
-    out = tmp_path / "out.json"
     arg = json.dumps({"name": name, "value": value, "inputs": held_inputs(fcs), "steps": 100})
-    proc = run_module(
-        "harness.controller_cases",
-        ["open_loop_step", str(fcs.root), "--out", str(out), "--arg", arg],
-    )
-    if proc.returncode != 0:
-        raise ChildFailed(describe(proc))
-    return json.loads(out.read_text())
+    return run_case("harness.controller_cases", "open_loop_step", fcs, tmp_path, "--arg", arg)
 
 
 @pytest.mark.parametrize(

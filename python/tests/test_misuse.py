@@ -6,17 +6,17 @@ output, fixed and tunable parameter) and must be named in the logged reason."""
 
 from __future__ import annotations
 
-import json
 import math
 import re
 from pathlib import Path
 
 import pytest
 
+from harness import cases
+from harness.cases import assert_error_logged, error_messages
 from harness.fmi2 import ERROR, OK, STATUS_NAMES, Fmi2Library, UnpackedFmu, unpack_fmu
 from harness.misuse import MISSING_ROLE_EXIT, UNKNOWN_VR
 from harness.paths import DIST_DIR, dist_fmus
-from harness.subproc import ChildFailed, describe, run_module
 
 ENV = 0x5EED  # the componentEnvironment harness.fmi2.Instance passes
 FMUS = dist_fmus() or [None]
@@ -34,17 +34,7 @@ def fmu(request, tmp_path_factory) -> UnpackedFmu:
 
 
 def run_case(case: str, fmu: UnpackedFmu, tmp_path: Path) -> dict:
-    out = tmp_path / "out.json"
-    proc = run_module("harness.misuse", [case, str(fmu.root), "--out", str(out)])
-    if proc.returncode == MISSING_ROLE_EXIT:
-        pytest.skip(proc.stderr.strip())
-    if proc.returncode != 0:
-        raise ChildFailed(describe(proc))
-    return json.loads(out.read_text())
-
-
-def error_messages(result: dict) -> list[str]:
-    return [r["message"] for r in result["log"] if r["status"] >= ERROR]
+    return cases.run_case("harness.misuse", case, fmu, tmp_path, skip_exit=MISSING_ROLE_EXIT)
 
 
 def assert_refused(result: dict, cause: str) -> None:
@@ -52,11 +42,8 @@ def assert_refused(result: dict, cause: str) -> None:
     status = result["status"]
     assert status == ERROR, f"expected fmi2Error, got {STATUS_NAMES[status]}"
     assert result["survived"], "a fresh instance no longer works after the error"
-    messages = error_messages(result)
-    assert messages, f"no error logged; log: {result['log']}"
-    assert any(re.search(cause, m, re.IGNORECASE) for m in messages), (
-        f"no error message matches {cause!r}: {messages}"
-    )
+    assert error_messages(result), f"no error logged; log: {result['log']}"
+    assert_error_logged(result, cause)
     for r in result["log"]:
         assert r["env"] == ENV, "logger called without the componentEnvironment"
 

@@ -8,37 +8,21 @@ import re
 
 import pytest
 
-from harness.fmi2 import ERROR, OK, Fmi2Library, Instance, UnpackedFmu, unpack_fmu
-from harness.paths import DIST_DIR
+from harness.fmi2 import ERROR, OK, Fmi2Library, Instance, UnpackedFmu
+from harness.raw import reals, started
 from spanmorph_runner.units import M_PER_FT as FT
 from spanmorph_runner.units import MPS_PER_KT as KT
 
 R0_M = 26.83 * FT  # GenHel's radius (uh60a_genhel_parameters.toml), exact in m
 
 
-@pytest.fixture(scope="module")
-def uh60(tmp_path_factory) -> UnpackedFmu:
-    fmu = DIST_DIR / "SpanMorphUH60.fmu"
-    if not fmu.is_file():
-        pytest.fail(f"{fmu} is missing: run `cargo run --release --bin pack`", pytrace=False)
-    return unpack_fmu(fmu, tmp_path_factory.mktemp("SpanMorphUH60"))
-
-
 def instance(uh60: UnpackedFmu, blade: int | None, radius_ft: float) -> Instance:
-    inst = Instance(Fmi2Library(uh60.so_path), uh60.guid, uh60.resource_uri, name="blade")
-    assert inst
-    if blade is not None:
-        assert inst.set("Integer", [uh60.var("rotor.blade").vr], [blade]) == OK
-    vrs = [uh60.var("trim.airspeed").vr, uh60.var("trim.radius").vr]
-    assert inst.set_real(vrs, [40.0 * KT, radius_ft * FT]) == OK
-    inst.initialize(0.0)
-    return inst
-
-
-def reals(uh60: UnpackedFmu, inst: Instance, names: list[str]) -> list[float]:
-    status, values = inst.get_real([uh60.var(n).vr for n in names])
-    assert status == OK
-    return values
+    return started(
+        uh60,
+        "blade",
+        integers={} if blade is None else {"rotor.blade": blade},
+        reals={"trim.airspeed": 40.0 * KT, "trim.radius": radius_ft * FT},
+    )
 
 
 def test_baseline_blade_flies_its_fixed_radius(uh60) -> None:

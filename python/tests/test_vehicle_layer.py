@@ -10,7 +10,6 @@ import math
 import threading
 
 import pytest
-from conftest import require
 
 from harness.fmi2 import (
     DISCARD,
@@ -21,9 +20,8 @@ from harness.fmi2 import (
     TERMINATED,
     Fmi2Library,  # fmt: skip
     Instance,
-    unpack_fmu,
 )
-from harness.paths import DIST_DIR
+from harness.raw import reals, started
 from spanmorph_runner.units import MPS_PER_KT as KT
 
 H = 0.01
@@ -32,58 +30,44 @@ WATCH = ["body.u", "body.w", "body.q", "euler.theta", "altitude", "rotor.omega",
 
 
 @pytest.fixture(scope="module")
-def fmu(tmp_path_factory):
-    return unpack_fmu(require(DIST_DIR / "SpanMorphUH60.fmu"), tmp_path_factory.mktemp("uh60"))
+def lib(uh60):
+    return Fmi2Library(uh60.so_path)
 
 
-@pytest.fixture(scope="module")
-def lib(fmu):
-    return Fmi2Library(fmu.so_path)
+def new(uh60, lib, reals: dict | None = None, booleans: dict | None = None, name="v") -> Instance:
+    return started(uh60, name, reals=reals, booleans=booleans, lib=lib)
 
 
-def new(fmu, lib, reals: dict | None = None, booleans: dict | None = None, name="v") -> Instance:
-    inst = Instance(lib, fmu.guid, fmu.resource_uri, name=name)
-    assert inst, inst.logger.messages()
-    for n, v in (reals or {}).items():
-        assert inst.set_real([fmu.var(n).vr], [v]) == OK, n
-    for n, v in (booleans or {}).items():
-        assert inst.set("Boolean", [fmu.var(n).vr], [int(v)]) == OK, n
-    inst.initialize(0.0)
-    return inst
+def watch(uh60, inst) -> list[float]:
+    return reals(uh60, inst, WATCH)
 
 
-def watch(fmu, inst) -> list[float]:
-    status, values = inst.get_real([fmu.var(n).vr for n in WATCH])
-    assert status == OK, STATUS_NAMES[status]
-    return values
-
-
-def fly(fmu, inst, t0: float, n: int) -> list[list[float]]:
+def fly(uh60, inst, t0: float, n: int) -> list[list[float]]:
     rows = []
     for k in range(n):
         status = inst.do_step(t0 + k * H, H)
         assert status == OK, f"{STATUS_NAMES[status]}: {inst.logger.messages()}"
-        rows.append(watch(fmu, inst))
+        rows.append(watch(uh60, inst))
     return rows
 
 
 @pytest.mark.parametrize("value", [math.nan, math.inf, -math.inf])
 @pytest.mark.parametrize("name", ["stick.collective", "rotor.radius"])
-def test_non_finite_input_refused_state_untouched(fmu, lib, name: str, value: float) -> None:
-    inst = new(fmu, lib, booleans={"trim.enabled": False})  # untrimmed: cheaper, same layer
-    fly(fmu, inst, 0.0, 5)
-    before = watch(fmu, inst)
+def test_non_finite_input_refused_state_untouched(uh60, lib, name: str, value: float) -> None:
+    inst = new(uh60, lib, booleans={"trim.enabled": False})  # untrimmed: cheaper, same layer
+    fly(uh60, inst, 0.0, 5)
+    before = watch(uh60, inst)
     inst.logger.clear()
-    assert inst.set_real([fmu.var(name).vr], [value]) == ERROR
-    assert watch(fmu, inst) == before  # Get is allowed after an error
+    assert inst.set_real([uh60.var(name).vr], [value]) == ERROR
+    assert watch(uh60, inst) == before  # Get is allowed after an error
     errors = inst.logger.messages(ERROR)
     assert any(name in m and "finite" in m for m in errors), inst.logger.messages()
     inst.free()
 
 
-def test_fixed_trim_parameter_refused_after_initialisation(fmu, lib) -> None:
-    inst = new(fmu, lib, booleans={"trim.enabled": False})
-    vr = fmu.var("trim.airspeed").vr
+def test_fixed_trim_parameter_refused_after_initialisation(uh60, lib) -> None:
+    inst = new(uh60, lib, booleans={"trim.enabled": False})
+    vr = uh60.var("trim.airspeed").vr
     assert inst.set_real([vr], [30.0]) == ERROR
     status, (value,) = inst.get_real([vr])
     assert status == OK and value == pytest.approx(40.0 * KT)
@@ -91,15 +75,15 @@ def test_fixed_trim_parameter_refused_after_initialisation(fmu, lib) -> None:
     inst.free()
 
 
-def test_trim_result_is_logged_as_an_event(fmu, lib) -> None:
-    inst = new(fmu, lib)
+def test_trim_result_is_logged_as_an_event(uh60, lib) -> None:
+    inst = new(uh60, lib)
     assert any(m.startswith("trim at") and "residual" in m for m in inst.logger.messages())
     inst.free()
 
 
-def test_rotor_collapse_is_a_discard_with_truthful_time(fmu, lib) -> None:
+def test_rotor_collapse_is_a_discard_with_truthful_time(uh60, lib) -> None:
     # Untrimmed, rotor just above the collapse limit (50 % of nominal), throttle closed.
-    inst = new(fmu, lib, {"initial.omega": 13.6, "throttle": 0.0, "stick.collective": 100.0},
+    inst = new(uh60, lib, {"initial.omega": 13.6, "throttle": 0.0, "stick.collective": 100.0},
                {"trim.enabled": False})  # fmt: skip
     status = inst.do_step(0.0, 2.0)
     assert status == DISCARD, STATUS_NAMES[status]
@@ -110,32 +94,32 @@ def test_rotor_collapse_is_a_discard_with_truthful_time(fmu, lib) -> None:
     term = ctypes.c_int()
     assert inst.lib.lib.fmi2GetBooleanStatus(inst.handle, TERMINATED, ctypes.byref(term)) == OK
     assert term.value == 1
-    (omega,) = inst.get_real([fmu.var("rotor.omega").vr])[1]
+    (omega,) = inst.get_real([uh60.var("rotor.omega").vr])[1]
     assert omega >= 0.5 * 27.0  # the state at the last good time, not beyond it
     assert any("collapsed" in m for m in inst.logger.messages()), inst.logger.messages()
     inst.free()
 
 
-def test_fmu_state_replays_bit_identically(fmu, lib) -> None:
-    inst = new(fmu, lib)
-    fly(fmu, inst, 0.0, 30)
+def test_fmu_state_replays_bit_identically(uh60, lib) -> None:
+    inst = new(uh60, lib)
+    fly(uh60, inst, 0.0, 30)
     status, state = inst.get_state()
     assert status == OK
-    radius = fmu.var("rotor.radius").vr
+    radius = uh60.var("rotor.radius").vr
     inst.set_real([radius], [7.5])  # a morph after the snapshot: the state must carry the radius
-    first = fly(fmu, inst, 0.3, 40)
+    first = fly(uh60, inst, 0.3, 40)
     assert inst.set_state(state) == OK
     inst.set_real([radius], [7.5])
-    assert fly(fmu, inst, 0.3, 40) == first
+    assert fly(uh60, inst, 0.3, 40) == first
     # Serialised and restored in a fresh instance.
     status, data = inst.serialize(state)
     assert status == OK
-    other = Instance(lib, fmu.guid, fmu.resource_uri, name="restored")
+    other = Instance(lib, uh60.guid, uh60.resource_uri, name="restored")
     status, restored = other.deserialize(data)
     assert status == OK
     assert other.set_state(restored) == OK
     other.set_real([radius], [7.5])
-    assert fly(fmu, other, 0.3, 40) == first
+    assert fly(uh60, other, 0.3, 40) == first
     inst.free_state(state)
     other.free_state(restored)
     inst.free()
@@ -147,12 +131,12 @@ CASES = [({"trim.airspeed": 0.0}, {}), ({"trim.airspeed": 40.0 * KT}, {}),
          ({"initial.u": 30.0}, {"trim.enabled": False})]  # fmt: skip
 
 
-def test_instances_on_threads_agree_with_sequential_runs(fmu, lib) -> None:
+def test_instances_on_threads_agree_with_sequential_runs(uh60, lib) -> None:
     n = 60
     sequential = []
     for i, (p, b) in enumerate(CASES):
-        inst = new(fmu, lib, p, b, name=f"s{i}")
-        sequential.append(fly(fmu, inst, 0.0, n))
+        inst = new(uh60, lib, p, b, name=f"s{i}")
+        sequential.append(fly(uh60, inst, 0.0, n))
         inst.free()
     threaded: list = [None] * len(CASES)
     errors: list = []
@@ -160,15 +144,15 @@ def test_instances_on_threads_agree_with_sequential_runs(fmu, lib) -> None:
 
     def work(i: int) -> None:
         try:
-            inst = Instance(lib, fmu.guid, fmu.resource_uri, name=f"t{i}")
+            inst = Instance(lib, uh60.guid, uh60.resource_uri, name=f"t{i}")
             reals, booleans = CASES[i]
             for k, v in reals.items():
-                inst.set_real([fmu.var(k).vr], [v])
+                inst.set_real([uh60.var(k).vr], [v])
             for k, v in booleans.items():
-                inst.set("Boolean", [fmu.var(k).vr], [int(v)])
+                inst.set("Boolean", [uh60.var(k).vr], [int(v)])
             barrier.wait()
             inst.initialize(0.0)  # the trims run concurrently
-            threaded[i] = fly(fmu, inst, 0.0, n)
+            threaded[i] = fly(uh60, inst, 0.0, n)
             inst.free()
         except Exception as e:  # reported below
             errors.append(repr(e))
@@ -185,10 +169,10 @@ def test_instances_on_threads_agree_with_sequential_runs(fmu, lib) -> None:
     assert len({tuple(r[-1]) for r in sequential}) == len(CASES)
 
 
-def test_radius_out_of_range_is_clamped_with_one_warning_per_episode(fmu, lib) -> None:
-    inst = new(fmu, lib, booleans={"trim.enabled": False})
-    radius = fmu.var("rotor.radius").vr
-    actual = fmu.var("rotor.radiusActual").vr
+def test_radius_out_of_range_is_clamped_with_one_warning_per_episode(uh60, lib) -> None:
+    inst = new(uh60, lib, booleans={"trim.enabled": False})
+    radius = uh60.var("rotor.radius").vr
+    actual = uh60.var("rotor.radiusActual").vr
     t = 0.0
     for value, n in [(5.0, 5), (8.0, 3), (12.0, 4)]:  # below, inside, above the span range
         assert inst.set_real([radius], [value]) == OK

@@ -6,36 +6,20 @@ from __future__ import annotations
 
 import pytest
 
-from harness.fmi2 import OK, Fmi2Library, Instance, UnpackedFmu, unpack_fmu
-from harness.paths import DIST_DIR
+from harness.fmi2 import OK, Instance, UnpackedFmu
+from harness.raw import reals, started
 from spanmorph_runner.units import MPS_PER_KT as KT
 
 STICKS = ["stick.lateral", "stick.longitudinal", "stick.collective", "pedal"]
 
 
-@pytest.fixture(scope="module")
-def uh60(tmp_path_factory) -> UnpackedFmu:
-    fmu = DIST_DIR / "SpanMorphUH60.fmu"
-    if not fmu.is_file():
-        pytest.fail(f"{fmu} is missing: run `cargo run --release --bin pack`", pytrace=False)
-    return unpack_fmu(fmu, tmp_path_factory.mktemp("SpanMorphUH60"))
-
-
 def instance(uh60: UnpackedFmu, wake_curvature: bool | None) -> Instance:
-    inst = Instance(Fmi2Library(uh60.so_path), uh60.guid, uh60.resource_uri, name="wake")
-    assert inst
-    if wake_curvature is not None:
-        vr = uh60.var("rotor.wakeCurvature").vr
-        assert inst.set("Boolean", [vr], [wake_curvature]) == OK
-    assert inst.set_real([uh60.var("trim.airspeed").vr], [40.0 * KT]) == OK
-    inst.initialize(0.0)
-    return inst
-
-
-def reals(uh60: UnpackedFmu, inst: Instance, names: list[str]) -> list[float]:
-    status, values = inst.get_real([uh60.var(n).vr for n in names])
-    assert status == OK
-    return values
+    return started(
+        uh60,
+        "wake",
+        booleans={} if wake_curvature is None else {"rotor.wakeCurvature": wake_curvature},
+        reals={"trim.airspeed": 40.0 * KT},
+    )
 
 
 def lateral_step(uh60: UnpackedFmu, inst: Instance) -> list[float]:

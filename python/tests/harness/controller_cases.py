@@ -1,40 +1,35 @@
 """DynamicInversionFCS scenarios through raw ctypes, one per child process.
 
 `python -m harness.controller_cases <case> <unpacked-fmu-dir> --out result.json [--arg X]` runs
-one case and writes what happened (statuses, values, the log) as JSON, like harness.misuse: a
-crash of the FMU is then a test failure with a reason instead of the death of pytest.
+one case and writes what happened (statuses, values, the log) as JSON (harness.cases), like
+harness.misuse: a crash of the FMU is then a test failure with a reason instead of the death of
+pytest.
 """
 
 from __future__ import annotations
 
-import argparse
 import ctypes
 import json
 import math
 import sys
 from pathlib import Path
 
-from harness.fmi2 import OK, Fmi2Library, Instance, Logger, fmi2ValueReference, read_unpacked
+from harness.cases import CaseBase, case_arguments, cases_of, write_result
+from harness.fmi2 import OK, Instance, fmi2ValueReference
 
 H_S = 0.01
 STICKS = ["stick.lateral", "stick.longitudinal", "stick.collective", "pedal", "throttle"]
 
 
-class Case:
+class Case(CaseBase):
     def __init__(self, root: Path, arg: str | None):
-        self.fmu = read_unpacked(root)
-        self.lib = Fmi2Library(self.fmu.so_path)
-        self.logger = Logger()
+        super().__init__(root)
         self.arg = arg
-        self.result: dict = {}
         self.outputs = [
             v.name
             for v in self.fmu.variables.values()
             if v.causality == "output" and v.type == "Real"
         ]
-
-    def vr(self, name: str) -> int:
-        return self.fmu.var(name).vr
 
     def new(self, name: str = "fcs") -> Instance:
         inst = Instance(
@@ -133,21 +128,15 @@ def case_open_loop_step(c: Case) -> None:
         inst.free()
 
 
-CASES = {name[len("case_") :]: f for name, f in globals().items() if name.startswith("case_")}
+CASES = cases_of(globals())
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser()
-    p.add_argument("case", choices=sorted(CASES))
-    p.add_argument("root", type=Path)
-    p.add_argument("--out", type=Path, required=True)
-    p.add_argument("--arg", default=None)
-    a = p.parse_args(argv)
+    a = case_arguments(CASES, argv, with_arg=True)
     c = Case(a.root, a.arg)
     CASES[a.case](c)
     c.result["outputs"] = c.outputs
-    c.result["log"] = [r.__dict__ for r in c.logger.records]
-    a.out.write_text(json.dumps(c.result))
+    write_result(c, a.out)
     return 0
 
 

@@ -11,13 +11,12 @@ names them so the test can ask for the name in the logged reason.
 
 from __future__ import annotations
 
-import argparse
-import json
 import math
 import sys
 from pathlib import Path
 
-from harness.fmi2 import ERROR, OK, Fmi2Library, Instance, Logger, read_unpacked
+from harness.cases import CaseBase, case_arguments, cases_of, write_result
+from harness.fmi2 import ERROR, OK, Instance, Logger
 
 BAD_GUID = "{00000000-0000-0000-0000-000000000000}"
 H_S = 0.01
@@ -46,16 +45,11 @@ def pick_roles(variables) -> dict[str, str]:
     return names
 
 
-class Case:
+class Case(CaseBase):
     def __init__(self, root: Path):
-        self.fmu = read_unpacked(root)
-        self.lib = Fmi2Library(self.fmu.so_path)
-        self.logger = Logger()
+        super().__init__(root)
         self.names = pick_roles(self.fmu.variables)
-        self.result: dict = {"names": self.names}
-
-    def vr(self, name: str) -> int:
-        return self.fmu.var(name).vr
+        self.result["names"] = self.names
 
     def role(self, role: str) -> int:
         """Value reference of the variable playing `role` (the case needs one)."""
@@ -338,15 +332,11 @@ def case_null_arrays(c: Case) -> None:
     inst.free()
 
 
-CASES = {name[len("case_") :]: f for name, f in globals().items() if name.startswith("case_")}
+CASES = cases_of(globals())
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser()
-    p.add_argument("case", choices=sorted(CASES))
-    p.add_argument("root", type=Path)
-    p.add_argument("--out", type=Path, required=True)
-    a = p.parse_args(argv)
+    a = case_arguments(CASES, argv)
     c = Case(a.root)
     try:
         CASES[a.case](c)
@@ -354,8 +344,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{c.fmu.model_identifier} has no Real variable of role {e}", file=sys.stderr)
         return MISSING_ROLE_EXIT
     c.result["survived"] = c.fresh_instance_works()
-    c.result["log"] = [r.__dict__ for r in c.logger.records]
-    a.out.write_text(json.dumps(c.result))
+    write_result(c, a.out)
     return 0
 
 
