@@ -20,19 +20,7 @@ from spanmorph_runner import acceptance, cli
 from spanmorph_runner.acceptance import Case
 from spanmorph_runner.ssp import read_ssp
 
-PYTHON_DIR = Path(__file__).resolve().parents[1]
-
-
-ROOT = PYTHON_DIR.parent
-SSP = ROOT / "dist" / "SpanMorphClosedLoop.ssp"
 LONG = os.environ.get("SPANMORPH_LONG") == "1"
-
-
-@pytest.fixture(scope="module")
-def ssp() -> Path:
-    if not SSP.is_file():
-        pytest.fail(f"{SSP} missing: run `cargo run --release --bin pack`", pytrace=False)
-    return SSP
 
 
 def test_a_case_changes_only_its_own_values(ssp: Path, tmp_path: Path) -> None:

@@ -23,13 +23,11 @@ import numpy as np
 import polars as pl
 import pytest
 
+from harness.paths import REPO_ROOT
+from harness.runner import ENV, SSP, as_process, command, in_process, require_ssp
 from spanmorph_runner import cli, scenario_file
 from spanmorph_runner.campaign import definition, task
 
-PYTHON_DIR = Path(__file__).resolve().parents[1]
-ROOT = PYTHON_DIR.parent
-SSP = ROOT / "dist" / "SpanMorphClosedLoop.ssp"
-ENV = dict(os.environ, PYTHONPATH=str(PYTHON_DIR), MPLBACKEND="Agg")
 TIMEOUT_S = 300
 
 BASE = """\
@@ -68,11 +66,6 @@ seed = 3
 """
 
 
-def require_ssp() -> None:
-    if not SSP.is_file():
-        pytest.fail(f"{SSP} missing: run `cargo run --release --bin pack`", pytrace=False)
-
-
 def write_campaign(folder: Path, text: str, name: str = "campaign.toml") -> Path:
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "base.toml").write_text(BASE)
@@ -83,7 +76,7 @@ def write_campaign(folder: Path, text: str, name: str = "campaign.toml") -> Path
 
 def campaign(*args: str, wait: bool = True):
     require_ssp()
-    cmd = [sys.executable, "-m", "spanmorph_runner", "--ssp", str(SSP), "campaign", *args]
+    cmd = command("campaign", *args)
     if not wait:
         # SIGINT as a terminal's Ctrl-C delivers it, even under a shell that started this
         # suite in the background (which ignores it).
@@ -93,10 +86,10 @@ def campaign(*args: str, wait: bool = True):
             stderr=subprocess.PIPE,
             text=True,
             env=ENV,
-            cwd=ROOT,
+            cwd=REPO_ROOT,
             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
         )
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT_S, env=ENV, cwd=ROOT)
+    return as_process("campaign", *args, timeout_s=TIMEOUT_S)
 
 
 def rows(out: Path) -> pl.DataFrame:
@@ -400,22 +393,12 @@ def test_a_bad_campaign_file_is_refused_before_any_flight(tmp_path, text, expect
     require_ssp()
     path = write_campaign(tmp_path, text)
     out = tmp_path / "out"
-    proc = campaign_in_process(path, out)
-    assert proc[0] == 1, proc
-    lines = proc[2].strip().splitlines()
-    assert all(line.startswith(f"error: {path}: ") for line in lines), proc[2]
-    assert any(expected in line for line in lines), proc[2]
+    proc = in_process("--ssp", str(SSP), "campaign", str(path), "--out", str(out))
+    assert proc.returncode == 1, proc
+    lines = proc.stderr.strip().splitlines()
+    assert all(line.startswith(f"error: {path}: ") for line in lines), proc.stderr
+    assert any(expected in line for line in lines), proc.stderr
     assert not out.exists()  # nothing written
-
-
-def campaign_in_process(path: Path, out: Path) -> tuple[int, str, str]:
-    import contextlib
-    import io
-
-    o, e = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(o), contextlib.redirect_stderr(e):
-        code = cli.main(["--ssp", str(SSP), "campaign", str(path), "--out", str(out)])
-    return code, o.getvalue(), e.getvalue()
 
 
 def test_the_run_id_is_the_resolved_scenario_not_how_it_was_written(tmp_path) -> None:
@@ -434,7 +417,7 @@ def test_the_example_campaign_reads_into_its_sixteen_flights(tmp_path) -> None:
     require_ssp()
     from spanmorph_runner.ssp import read_ssp
 
-    camp = definition.load(ROOT / "campaigns" / "rate-by-speed.toml", read_ssp(SSP), tmp_path)
+    camp = definition.load(REPO_ROOT / "campaigns" / "rate-by-speed.toml", read_ssp(SSP), tmp_path)
     assert len(camp.flights) == 16 and camp.duplicates == 0
     assert camp.varied == ("flight.airspeed_kt", "morph.duration_s", "flight.gross_weight_lb")
     first = camp.flights[0]

@@ -9,17 +9,15 @@ from __future__ import annotations
 import json
 import os
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from harness.paths import PYTHON
+from harness.runner import ENV, SSP
 from harness.runs import worst_relative_difference
 
-PYTHON_DIR = Path(__file__).resolve().parents[1]
-ROOT = PYTHON_DIR.parent
-SSP = ROOT / "dist" / "SpanMorphClosedLoop.ssp"
 SIGNALS = [
     "vehicle.altitude",
     "vehicle.body.u",
@@ -45,30 +43,14 @@ LONG = os.environ.get("SPANMORPH_LONG") == "1"
 
 def fly(master: str, set_name: str, steps: int, tmp: Path) -> dict[str, np.ndarray]:
     out = tmp / f"{master}-{set_name}.json"
-    env = dict(os.environ, PYTHONPATH=str(PYTHON_DIR))
     proc = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "spanmorph_runner.masters",
-            master,
-            "--ssp",
-            str(SSP),
-            "--set",
-            set_name,
-            "--signals",
-            ",".join(SIGNALS),
-            "--step",
-            "0.01",
-            "--steps",
-            str(steps),
-            "--out",
-            str(out),
-        ],
+        [PYTHON, "-m", "spanmorph_runner.masters", master, "--ssp", str(SSP), "--set", set_name]
+        + ["--signals", ",".join(SIGNALS), "--step", "0.01", "--steps", str(steps)]
+        + ["--out", str(out)],
         capture_output=True,
         text=True,
         timeout=1800,
-        env=env,
+        env=ENV,
     )
     assert proc.returncode == 0, f"{master} exit {proc.returncode}:\n{proc.stderr[-3000:]}"
     return {k: np.asarray(v) for k, v in json.loads(out.read_text()).items()}
@@ -82,13 +64,6 @@ def assert_agree(runs: dict[str, dict[str, np.ndarray]], steps: int) -> None:
         for s in SIGNALS:
             err = worst_relative_difference(ref[s], rows[s])
             assert err <= TOLERANCE, f"{master} vs fmpy: {s} differs by {err:.3e} (relative)"
-
-
-@pytest.fixture(scope="module")
-def ssp() -> Path:
-    if not SSP.is_file():
-        pytest.fail(f"{SSP} missing: run `cargo run --release --bin pack`", pytrace=False)
-    return SSP
 
 
 def test_three_masters_agree_through_a_morph_start(ssp: Path, tmp_path: Path) -> None:

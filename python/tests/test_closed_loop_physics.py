@@ -14,26 +14,19 @@ from pathlib import Path
 
 import pytest
 
+from harness.runner import SSP, system
 from spanmorph_runner import cosim
 from spanmorph_runner.cli import run_one
-from spanmorph_runner.ssp import read_ssp
 
-PYTHON_DIR = Path(__file__).resolve().parents[1]
-
-
-ROOT = PYTHON_DIR.parent
-SSP = ROOT / "dist" / "SpanMorphClosedLoop.ssp"
 LONG = os.environ.get("SPANMORPH_LONG") == "1"
 long_only = pytest.mark.skipif(not LONG, reason="long: 16 scenarios to 180 s (SPANMORPH_LONG=1)")
 
 
 @functools.cache
 def short_morph(set_name: str) -> cosim.RunResult:
-    if not SSP.is_file():
-        pytest.fail(f"{SSP} missing: run `cargo run --release --bin pack`", pytrace=False)
     quick = {"actuator": {"profile.startTime": 2.0, "profile.duration": 15.0}}
     with tempfile.TemporaryDirectory() as tmp:
-        return cosim.fly(read_ssp(SSP), set_name, Path(tmp), 40.0, 0.01, overrides=quick)
+        return cosim.fly(system(), set_name, Path(tmp), 40.0, 0.01, overrides=quick)
 
 
 def change(run: cosim.RunResult, name: str) -> float:
@@ -68,9 +61,7 @@ def test_quick_extension_lowers_coning_and_opposes_retraction_in_cyclic() -> Non
 
 @pytest.fixture(scope="module")
 def runs() -> dict[str, dict]:
-    if not SSP.is_file():
-        pytest.fail(f"{SSP} missing: run `cargo run --release --bin pack`", pytrace=False)
-    names = list(read_ssp(SSP).parameter_sets)
+    names = list(system().parameter_sets)
     out = Path(tempfile.mkdtemp(prefix="spanmorph-long-"))
     with ProcessPoolExecutor(max_workers=2) as pool:
         summaries = pool.map(

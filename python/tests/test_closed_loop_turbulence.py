@@ -14,29 +14,20 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from harness.runner import system
 from spanmorph_runner import cosim
-from spanmorph_runner.ssp import read_ssp
 from spanmorph_runner.units import M_PER_FT as FT
 from spanmorph_runner.units import MPS_PER_KT as KT
-
-PYTHON_DIR = Path(__file__).resolve().parents[1]
-
-
-SSP = PYTHON_DIR.parent / "dist" / "SpanMorphClosedLoop.ssp"
 
 
 @pytest.fixture(scope="module")
 def flight() -> cosim.RunResult:
-    if not SSP.is_file():
-        pytest.fail(f"{SSP} missing: run `cargo run --release --bin pack`", pytrace=False)
     overrides = {
         "actuator": {"profile.startTime": 1000.0},
         "turbulence": {"turbulence.intensity": 2, "turbulence.seed": 3},
     }
     with tempfile.TemporaryDirectory() as tmp:
-        return cosim.fly(
-            read_ssp(SSP), "cruise40-retract", Path(tmp), 60.0, 0.01, overrides=overrides
-        )
+        return cosim.fly(system(), "cruise40-retract", Path(tmp), 60.0, 0.01, overrides=overrides)
 
 
 def test_turbulence_reaches_the_vehicle(flight) -> None:

@@ -5,32 +5,26 @@ from __future__ import annotations
 
 import importlib.util
 import json
-import os
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
-from harness.paths import DIST_DIR
+from harness.paths import PYTHON, REPO_ROOT
+from harness.runner import ENV, require_ssp
 from spanmorph_runner.units import FT_PER_M
 
-PYTHON_DIR = Path(__file__).resolve().parents[1]
-ROOT = PYTHON_DIR.parent
-
-SSP = DIST_DIR / "SpanMorphClosedLoop.ssp"
-EXAMPLE = ROOT / "examples" / "fly_custom_case.py"
+EXAMPLE = REPO_ROOT / "examples" / "fly_custom_case.py"
 
 
 def test_the_worked_example_flies_reads_and_plots(tmp_path: Path) -> None:
-    if not SSP.is_file():
-        pytest.fail(f"{SSP} missing: run `cargo run --release --bin pack`", pytrace=False)
+    ssp = require_ssp()
     proc = subprocess.run(
-        [sys.executable, str(EXAMPLE), "--stop", "2", "--out", str(tmp_path), "--ssp", str(SSP)],
+        [PYTHON, str(EXAMPLE), "--stop", "2", "--out", str(tmp_path), "--ssp", str(ssp)],
         capture_output=True,
         text=True,
         timeout=600,
-        env=dict(os.environ, PYTHONPATH=str(PYTHON_DIR), MPLBACKEND="Agg"),
+        env=ENV,
         cwd=tmp_path,
     )
     assert proc.returncode == 0, proc.stderr

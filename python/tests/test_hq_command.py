@@ -8,34 +8,22 @@ Short sweeps (40 s each instead of 150 s) keep the cost to tens of seconds; the 
 from __future__ import annotations
 
 import json
-import os
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
-from harness.paths import cli_binary
+from harness.paths import REPO_ROOT, cli_binary
+from harness.runner import SSP, as_process
 
-PYTHON_DIR = Path(__file__).resolve().parents[1]
-ROOT = PYTHON_DIR.parent
-SSP = ROOT / "dist" / "SpanMorphClosedLoop.ssp"
-CLI = cli_binary() or ROOT / "target" / "release" / "spanmorph"
+CLI = cli_binary() or REPO_ROOT / "target" / "release" / "spanmorph"
 AXES = ("roll", "pitch", "yaw", "heave")
 AXIS_KEYS = {"bandwidth_rad_s", "phase_delay_s", "level", "level_note", "fit"}
 FIT_KEYS = {"max_magnitude_error_db", "max_phase_error_deg", "points", "band_rad_s"}
 
 
 def hq(*args: str, timeout_s: float = 600.0) -> subprocess.CompletedProcess:
-    env = dict(os.environ, PYTHONPATH=str(PYTHON_DIR), MPLBACKEND="Agg")
-    return subprocess.run(
-        [sys.executable, "-m", "spanmorph_runner", "--ssp", str(SSP), "hq", *args],
-        capture_output=True,
-        text=True,
-        timeout=timeout_s,
-        env=env,
-        cwd=ROOT,
-    )
+    return as_process("hq", *args, timeout_s=timeout_s)
 
 
 def one_line_error(proc: subprocess.CompletedProcess) -> str:

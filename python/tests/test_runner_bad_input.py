@@ -6,8 +6,6 @@ figure; ecos leaves nothing in the temporary folder."""
 
 from __future__ import annotations
 
-import contextlib
-import io
 import json
 import os
 import re
@@ -18,44 +16,14 @@ import sys
 import threading
 import time
 import zipfile
-from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
 
-from harness.paths import DIST_DIR
+from harness.paths import REPO_ROOT
+from harness.runner import ENV, SSP, Done, as_process, command
+from harness.runner import in_process as runner
 from spanmorph_runner import cli
-
-PYTHON_DIR = Path(__file__).resolve().parents[1]
-ROOT = PYTHON_DIR.parent
-
-SSP = DIST_DIR / "SpanMorphClosedLoop.ssp"
-ENV = dict(os.environ, PYTHONPATH=str(PYTHON_DIR), MPLBACKEND="Agg")
-
-
-@dataclass
-class Done:
-    returncode: int
-    stdout: str
-    stderr: str
-
-
-@pytest.fixture(scope="module")
-def ssp() -> Path:
-    if not SSP.is_file():
-        pytest.fail(f"{SSP} missing: run `cargo run --release --bin pack`", pytrace=False)
-    return SSP
-
-
-def runner(*args: str) -> Done:
-    """The command line in this process, its output captured (argparse's exits included)."""
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        try:
-            code = cli.main(list(args))
-        except SystemExit as e:
-            code = e.code
-    return Done(code, out.getvalue(), err.getvalue())
 
 
 def assert_one_line(done: Done, code: int, *fragments: str) -> str:
@@ -264,12 +232,11 @@ def _two_flying(err: list[str], out: Path) -> bool:
 def test_ctrl_c_mid_flight_leaves_nothing(ssp: Path, tmp_path: Path, args, ready) -> None:
     out = tmp_path / "out"
     proc = subprocess.Popen(
-        [sys.executable, "-m", "spanmorph_runner", "--ssp", str(ssp), "--out", str(out)]
-        + ["run", *args, "--progress"],
+        command("--out", str(out), "run", *args, "--progress", ssp=ssp),
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         env=ENV,
-        cwd=ROOT,
+        cwd=REPO_ROOT,
         start_new_session=True,  # its own process group, as a terminal's foreground job
     )
     err: list[str] = []
@@ -308,15 +275,11 @@ def test_progress_elapsed_time_from_one_clock() -> None:
 
 def test_progress_of_several_flights_advances(ssp: Path, tmp_path: Path) -> None:
     t0 = time.perf_counter()
-    proc = subprocess.run(
-        [sys.executable, "-m", "spanmorph_runner", "--ssp", str(ssp), "--out", str(tmp_path)]
-        + ["run", "cruise40-retract", "cruise40-extend", "--stop", "0.5", "--no-figures"]
-        + ["--jobs", "2", "--progress"],
-        capture_output=True,
-        text=True,
-        env=ENV,
-        cwd=ROOT,
-        timeout=600,
+    proc = as_process(
+        *("--out", str(tmp_path), "run", "cruise40-retract", "cruise40-extend", "--stop", "0.5"),
+        *("--no-figures", "--jobs", "2", "--progress"),
+        ssp=ssp,
+        timeout_s=600,
     )
     wall_s = time.perf_counter() - t0
     assert proc.returncode == 0, proc.stderr

@@ -3,19 +3,15 @@
 from __future__ import annotations
 
 import json
-import os
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from harness.runner import as_process as runner
 from spanmorph_runner import output
 
-PYTHON_DIR = Path(__file__).resolve().parents[1]
-ROOT = PYTHON_DIR.parent
-SSP = ROOT / "dist" / "SpanMorphClosedLoop.ssp"
 FIGURES = ["radius_thrust_torque", "controls", "attitudes", "flapping", "ground_speeds", "rpm"]
 SCENARIOS = ["cruise40-retract", "cruise40-extend", "hover-retract-pi", "hover-retract-pii"] + [
     f"cruise40-{k}-{d}s-{c}"
@@ -23,25 +19,6 @@ SCENARIOS = ["cruise40-retract", "cruise40-extend", "hover-retract-pi", "hover-r
     for d in (30, 60, 90)
     for c in ("pi", "pii")
 ]
-
-
-def runner(*args: str, timeout_s: float = 300.0) -> subprocess.CompletedProcess:
-    env = dict(os.environ, PYTHONPATH=str(PYTHON_DIR), MPLBACKEND="Agg")
-    return subprocess.run(
-        [sys.executable, "-m", "spanmorph_runner", "--ssp", str(SSP), *args],
-        capture_output=True,
-        text=True,
-        timeout=timeout_s,
-        env=env,
-        cwd=ROOT,
-    )
-
-
-@pytest.fixture(scope="module")
-def ssp() -> Path:
-    if not SSP.is_file():
-        pytest.fail(f"{SSP} missing: run `cargo run --release --bin pack`", pytrace=False)
-    return SSP
 
 
 @pytest.fixture(scope="module")
@@ -153,27 +130,8 @@ def test_summary_json_and_printed_table(short_run) -> None:
 
 def test_relative_out_folder(ssp: Path, tmp_path: Path) -> None:
     # fmpy builds file URIs for the resources: a relative results folder must still work.
-    env = dict(os.environ, PYTHONPATH=str(PYTHON_DIR), MPLBACKEND="Agg")
-    proc = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "spanmorph_runner",
-            "--ssp",
-            str(ssp),
-            "--out",
-            "rel",
-            "run",
-            "cruise40-extend",
-            "--stop",
-            "0.5",
-            "--no-figures",
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        env=env,
-        cwd=tmp_path,
+    proc = runner(
+        "--out", "rel", "run", "cruise40-extend", "--stop", "0.5", "--no-figures", cwd=tmp_path
     )
     assert proc.returncode == 0, proc.stderr
     assert (tmp_path / "rel" / "cruise40-extend" / "signals.parquet").is_file()

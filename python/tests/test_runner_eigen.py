@@ -4,21 +4,18 @@ the figure and the JSON it writes; and the per-radius table against closed-form 
 from __future__ import annotations
 
 import json
-import os
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from harness.paths import cli_binary
+from harness.paths import REPO_ROOT, cli_binary
+from harness.runner import as_process
+from spanmorph_runner.eigen import mode_table
 
-PYTHON_DIR = Path(__file__).resolve().parents[1]
-ROOT = PYTHON_DIR.parent
 # The release binary if built, else the debug one `cargo test --workspace` leaves (fast enough:
 # three trims and linearisations).
-CLI = cli_binary() or ROOT / "target" / "release" / "spanmorph"
+CLI = cli_binary() or REPO_ROOT / "target" / "release" / "spanmorph"
 RADII_FT = ["22.8", "31.5"]
 # 8 states of the reduced vehicle plus the controller states in the loop with the shipped
 # options (outer loop on, PII): the 16 of the law less the governor integral, which the
@@ -31,16 +28,10 @@ def closed_40kt(tmp_path_factory: pytest.TempPathFactory) -> Path:
     if not CLI.is_file():
         pytest.fail(f"{CLI} missing: `cargo build --release -p spanmorph-cli`", pytrace=False)
     out = tmp_path_factory.mktemp("results")
-    env = dict(os.environ, PYTHONPATH=str(PYTHON_DIR), MPLBACKEND="Agg")
-    proc = subprocess.run(
-        [sys.executable, "-m", "spanmorph_runner", "--out", str(out), "eigen"]
-        + ["--loop", "closed", "--airspeed-kt", "40", "--cli", str(CLI), "--radii-ft"]
-        + RADII_FT,
-        capture_output=True,
-        text=True,
-        timeout=300,
-        env=env,
-        cwd=ROOT,
+    proc = as_process(
+        *("--out", str(out), "eigen", "--loop", "closed", "--airspeed-kt", "40"),
+        *("--cli", str(CLI), "--radii-ft", *RADII_FT),
+        ssp=None,
     )
     assert proc.returncode == 0, proc.stderr
     return out / "eigen"
@@ -78,9 +69,6 @@ def test_every_closed_loop_eigenvalue_is_stable(closed_40kt: Path) -> None:
 
 
 def test_mode_table_matches_closed_form_damping() -> None:
-    sys.path.insert(0, str(PYTHON_DIR))
-    from spanmorph_runner.eigen import mode_table
-
     # -0.3 +- 0.4i: |lambda| = 0.5, zeta = 0.3 / 0.5 = 0.6; -2 (real): zeta = 1; the pole at
     # the origin has no damping ratio and is left out; +0.1: zeta = -1 (unstable real root).
     ev = np.array([-0.3 + 0.4j, -0.3 - 0.4j, -2.0, 0.0])

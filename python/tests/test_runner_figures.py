@@ -11,14 +11,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from harness.runner import system
 from spanmorph_runner import cosim, figures
-from spanmorph_runner.ssp import read_ssp
 
-PYTHON_DIR = Path(__file__).resolve().parents[1]
-
-
-DIST = PYTHON_DIR.parent / "dist"
-SSP = DIST / "SpanMorphClosedLoop.ssp"
 STEP_S = 0.01
 STOP_S = 2.0
 NO_MORPH = {"actuator": {"profile.startTime": 1000.0}}
@@ -50,13 +45,6 @@ def test_per_revolution_mean_removes_every_rotor_harmonic() -> None:
     spread = (ymax - ymin)[np.isfinite(mean)]
     assert spread.max() <= 2.0 + 1e-12
     assert spread.min() >= np.cos(0.14) + np.cos(0.28)
-
-
-@functools.cache
-def system():
-    if not SSP.is_file():
-        pytest.fail(f"{SSP} missing: run `cargo run --release --bin pack`", pytrace=False)
-    return read_ssp(SSP)
 
 
 @functools.cache

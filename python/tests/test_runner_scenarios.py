@@ -14,24 +14,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from harness.paths import REPO_ROOT
+from harness.runner import system
 from spanmorph_runner import cli, cosim, flight_plan, inputs, scenario_file
-from spanmorph_runner.ssp import read_ssp
 from spanmorph_runner.units import M_PER_FT as FT
 from spanmorph_runner.units import MPS_PER_FPM as FPM
 
-PYTHON_DIR = Path(__file__).resolve().parents[1]
-ROOT = PYTHON_DIR.parent
-
-
-SSP = ROOT / "dist" / "SpanMorphClosedLoop.ssp"
 STEP_S = 0.01
-
-
-@functools.cache
-def system():
-    if not SSP.is_file():
-        pytest.fail(f"{SSP} missing: run `cargo run --release --bin pack`", pytrace=False)
-    return read_ssp(SSP)
 
 
 @functools.cache
@@ -54,7 +43,7 @@ def fly(text: str, stop_s: float, tmp_path: Path) -> cosim.RunResult:
 def test_a_shipped_file_is_its_ssp_parameter_set(tmp_path: Path) -> None:
     # The same values of the same variables: the file flies exactly the set's flight.
     for name in ("cruise40-retract", "hover-retract-pi", "cruise40-extend-90s-pii"):
-        sc = scenario_file.load(ROOT / "scenarios" / f"{name}.toml")
+        sc = scenario_file.load(REPO_ROOT / "scenarios" / f"{name}.toml")
         plan = flight_plan.from_file(sc, system(), variables())
         assert plan.values == system().parameter_sets[name], name
 

@@ -4,32 +4,20 @@ before anything is instantiated."""
 
 from __future__ import annotations
 
-import functools
 import tempfile
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from harness.runner import system
 from spanmorph_runner import cosim
-from spanmorph_runner.ssp import read_ssp
 
-PYTHON_DIR = Path(__file__).resolve().parents[1]
-
-
-SSP = PYTHON_DIR.parent / "dist" / "SpanMorphClosedLoop.ssp"
 STEP_S = 0.01
 STOP_S = 20.0
 N = round(STOP_S / STEP_S)
 # The morph moved past the end of the flight: the climb is the only disturbance.
 NO_MORPH = {"actuator": {"profile.startTime": 1000.0}}
-
-
-@functools.cache
-def system():
-    if not SSP.is_file():
-        pytest.fail(f"{SSP} missing: run `cargo run --release --bin pack`", pytrace=False)
-    return read_ssp(SSP)
 
 
 def fly(signals: dict) -> cosim.RunResult:
