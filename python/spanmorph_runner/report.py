@@ -383,26 +383,16 @@ def write_report(
             "40 kt retraction in 60 s: PI vs PII heave",
             ["cruise40-retract-60s-pi", "cruise40-retract-60s-pii"],
         ),
+    ]
+    # The three morph rates of each morph and heave compensator.
+    pairs += [
         (
-            "cruise40_retract_rates_pii.png",
-            "40 kt retraction over 30, 60, 90 s (PII)",
-            [f"cruise40-retract-{d}s-pii" for d in (30, 60, 90)],
-        ),
-        (
-            "cruise40_retract_rates_pi.png",
-            "40 kt retraction over 30, 60, 90 s (PI)",
-            [f"cruise40-retract-{d}s-pi" for d in (30, 60, 90)],
-        ),
-        (
-            "cruise40_extend_rates_pii.png",
-            "40 kt extension over 30, 60, 90 s (PII)",
-            [f"cruise40-extend-{d}s-pii" for d in (30, 60, 90)],
-        ),
-        (
-            "cruise40_extend_rates_pi.png",
-            "40 kt extension over 30, 60, 90 s (PI)",
-            [f"cruise40-extend-{d}s-pi" for d in (30, 60, 90)],
-        ),
+            f"cruise40_{morph}_rates_{heave}.png",
+            f"40 kt {noun} over 30, 60, 90 s ({heave.upper()})",
+            [f"cruise40-{morph}-{d}s-{heave}" for d in (30, 60, 90)],
+        )
+        for morph, noun in (("retract", "retraction"), ("extend", "extension"))
+        for heave in ("pii", "pi")
     ]
     for file, title, names in pairs:
         have = [n for n in names if n in runs]

@@ -22,25 +22,44 @@ RADII_FT = (22.8, 26.8, 31.5)
 BEGIN, END = "<!-- hq:begin -->", "<!-- hq:end -->"
 
 
+def _condition(airspeed_kt: float, space: str = " ") -> str:
+    return "hover" if airspeed_kt == 0 else f"{airspeed_kt:g}{space}kt"
+
+
 def case_dir(out: Path, airspeed_kt: float, loop: str, radius_ft: float) -> Path:
-    cond = "hover" if airspeed_kt == 0 else f"{airspeed_kt:g}kt"
-    return out / f"{cond}-{loop}-{radius_ft:g}ft"
+    return out / f"{_condition(airspeed_kt, '')}-{loop}-{radius_ft:g}ft"
 
 
 def _f(x, fmt="{:.2f}") -> str:
     return "-" if x is None else fmt.format(x)
 
 
+def _head(*columns: str) -> list[str]:
+    """A table's header: the case's columns, then `columns`."""
+    names = ["condition", "loop", "R_span (ft)", *columns]
+    return ["| " + " | ".join(names) + " |", "|" + "---|" * len(names)]
+
+
+def _case_cells(c: dict) -> str:
+    return f"| {_condition(c['airspeed_kt'])} | {c['loop']} | {c['radius_ft']:g} | "
+
+
+def _fit_errors(f: dict) -> str:
+    """The fit's largest magnitude (dB) and phase (deg) errors."""
+    return f"{_f(f['max_magnitude_error_db'], '{:.1f}')} / {_f(f['max_phase_error_deg'], '{:.0f}')}"
+
+
 def table(results: list[dict]) -> list[str]:
-    lines = [
-        "| condition | loop | R_span (ft) | axis | bandwidth (rad/s) | phase delay (s) | "
-        "linear: bandwidth / phase delay | fit: max dB / deg (points, coherent range rad/s) | "
-        "level |",
-        "|---|---|---|---|---|---|---|---|---|",
-    ]
+    lines = _head(
+        "axis",
+        "bandwidth (rad/s)",
+        "phase delay (s)",
+        "linear: bandwidth / phase delay",
+        "fit: max dB / deg (points, coherent range rad/s)",
+        "level",
+    )
     for r in results:
         c = r["case"]
-        cond = "hover" if c["airspeed_kt"] == 0 else f"{c['airspeed_kt']:g} kt"
         for axis in ("roll", "pitch", "yaw"):
             v = r["axes"][axis]
             lin = v["linear"]
@@ -51,33 +70,27 @@ def table(results: list[dict]) -> list[str]:
                 else "none"
             )
             lines.append(
-                f"| {cond} | {c['loop']} | {c['radius_ft']:g} | {axis} | "
+                f"{_case_cells(c)}{axis} | "
                 f"{_f(v['bandwidth_rad_s'])} | {_f(v['phase_delay_s'], '{:.3f}')} | "
                 f"{_f(lin['bandwidth_rad_s'])} / {_f(lin['phase_delay_s'], '{:.3f}')} | "
-                f"{_f(f['max_magnitude_error_db'], '{:.1f}')} / "
-                f"{_f(f['max_phase_error_deg'], '{:.0f}')} ({f['points']}, {rng}) | "
-                f"{_f(v['level'], '{}')} |"
+                f"{_fit_errors(f)} ({f['points']}, {rng}) | {_f(v['level'], '{}')} |"
             )
     return lines
 
 
 def heave_table(results: list[dict]) -> list[str]:
-    lines = [
-        "| condition | loop | R_span (ft) | T (s) | tau (s) | r^2 | linear: T / tau (s) | "
-        "fit: max dB / deg (points) | level |",
-        "|---|---|---|---|---|---|---|---|---|",
-    ]
+    lines = _head(
+        "T (s)", "tau (s)", "r^2", "linear: T / tau (s)", "fit: max dB / deg (points)", "level"
+    )
     for r in results:
         c = r["case"]
-        cond = "hover" if c["airspeed_kt"] == 0 else f"{c['airspeed_kt']:g} kt"
         v = r["axes"]["heave"]
         h, lin, f = v["height_response_fit"], v["linear"]["height_response_fit"], v["fit"]
         lines.append(
-            f"| {cond} | {c['loop']} | {c['radius_ft']:g} | {h['time_constant_s']:.2f} | "
+            f"{_case_cells(c)}{h['time_constant_s']:.2f} | "
             f"{h['time_delay_s']:.3f} | {h['r_squared']:.3f} | "
             f"{lin['time_constant_s']:.2f} / {lin['time_delay_s']:.3f} | "
-            f"{_f(f['max_magnitude_error_db'], '{:.1f}')} / "
-            f"{_f(f['max_phase_error_deg'], '{:.0f}')} ({f['points']}) | {v['level']} |"
+            f"{_fit_errors(f)} ({f['points']}) | {v['level']} |"
         )
     return lines
 
@@ -147,8 +160,7 @@ def main(argv: list[str] | None = None) -> int:
             if not group:
                 continue
             results.extend(group)
-            cond = "hover" if v == 0 else f"{v:g}kt"
-            title = f"{'hover' if v == 0 else f'{v:g} kt'}, {loop} loop"
+            cond, title = _condition(v, ""), f"{_condition(v)}, {loop} loop"
             figures.chart(group, a.figures / f"ads33e_{cond}_{loop}.png", title)
             figures.bode_radii(group, a.figures / f"bode_{cond}_{loop}.png", title)
     write_doc(a.doc, results, failed)
