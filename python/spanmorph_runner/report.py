@@ -84,15 +84,20 @@ NOTES = [
 ]
 
 
+def _table_section(table: Path, heading: str, *prose: str) -> list[str]:
+    """`## heading`, its prose and the table another command wrote to `table`; nothing when that
+    table was not made."""
+    if not table.is_file():
+        return []
+    return [f"## {heading}", "", *prose, "", table.read_text().rstrip(), ""]
+
+
 def _acceptance_section(results: Path) -> list[str]:
     """The acceptance grid's table (`results/acceptance/acceptance.md`, written by
     `python -m spanmorph_runner --out results/acceptance acceptance`), when it was flown."""
-    table = results / "acceptance" / "acceptance.md"
-    if not table.is_file():
-        return []
-    return [
-        "## Acceptance grid",
-        "",
+    return _table_section(
+        results / "acceptance" / "acceptance.md",
+        "Acceptance grid",
         "The shipped SSP with only the vehicle's start values (airspeed, gross weight, 200 ft,",
         "26.8 ft), the actuator's profile (to 22.8 or 31.5 ft over 30 or 60 s from t = 30 s) and",
         "PII heave set, flown 180 s (`spanmorph_runner.acceptance`). Bounds: altitude loss",
@@ -101,29 +106,20 @@ def _acceptance_section(results: Path) -> list[str]:
         "throttle at full: `spanmorph_runner/diagnosis.py`). The 60 kt / 20,000 lb retractions to",
         "22.8 ft fail at the retracted rotor's thrust limit (it trims up to 20,050 lb there):",
         'docs/controller.md, "The stall edge".',
-        "",
-        table.read_text().rstrip(),
-        "",
-    ]
+    )
 
 
 def _study_models_section(results: Path) -> list[str]:
     """The shipped scenarios flown with the study's fixed models against the scheduled default
     (`results/study-models/comparison.md`), when it was made."""
-    table = results / "study-models" / "comparison.md"
-    if not table.is_file():
-        return []
-    return [
-        "## The study's fixed models against the scheduled inversion",
-        "",
+    return _table_section(
+        results / "study-models" / "comparison.md",
+        "The study's fixed models against the scheduled inversion",
         "The scenarios above fly the controller's default, the inversion scheduled over airspeed",
         "and (extension side) radius. The study flew one fixed model (40 kt, or hover, at",
         "26.8 ft): `--controller-model study-40kt` / `study-hover` (`model.inversion` 2 / 3)",
         "flies them so, and gives the study's results.",
-        "",
-        table.read_text().rstrip(),
-        "",
-    ]
+    )
 
 
 class ReportError(RuntimeError):
