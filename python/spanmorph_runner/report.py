@@ -84,15 +84,20 @@ NOTES = [
 ]
 
 
+def _table_section(table: Path, heading: str, *prose: str) -> list[str]:
+    """`## heading`, its prose and the table another command wrote to `table`; nothing when that
+    table was not made."""
+    if not table.is_file():
+        return []
+    return [f"## {heading}", "", *prose, "", table.read_text().rstrip(), ""]
+
+
 def _acceptance_section(results: Path) -> list[str]:
     """The acceptance grid's table (`results/acceptance/acceptance.md`, written by
     `python -m spanmorph_runner --out results/acceptance acceptance`), when it was flown."""
-    table = results / "acceptance" / "acceptance.md"
-    if not table.is_file():
-        return []
-    return [
-        "## Acceptance grid",
-        "",
+    return _table_section(
+        results / "acceptance" / "acceptance.md",
+        "Acceptance grid",
         "The shipped SSP with only the vehicle's start values (airspeed, gross weight, 200 ft,",
         "26.8 ft), the actuator's profile (to 22.8 or 31.5 ft over 30 or 60 s from t = 30 s) and",
         "PII heave set, flown 180 s (`spanmorph_runner.acceptance`). Bounds: altitude loss",
@@ -101,29 +106,20 @@ def _acceptance_section(results: Path) -> list[str]:
         "throttle at full: `spanmorph_runner/diagnosis.py`). The 60 kt / 20,000 lb retractions to",
         "22.8 ft fail at the retracted rotor's thrust limit (it trims up to 20,050 lb there):",
         'docs/controller.md, "The stall edge".',
-        "",
-        table.read_text().rstrip(),
-        "",
-    ]
+    )
 
 
 def _study_models_section(results: Path) -> list[str]:
     """The shipped scenarios flown with the study's fixed models against the scheduled default
     (`results/study-models/comparison.md`), when it was made."""
-    table = results / "study-models" / "comparison.md"
-    if not table.is_file():
-        return []
-    return [
-        "## The study's fixed models against the scheduled inversion",
-        "",
+    return _table_section(
+        results / "study-models" / "comparison.md",
+        "The study's fixed models against the scheduled inversion",
         "The scenarios above fly the controller's default, the inversion scheduled over airspeed",
         "and (extension side) radius. The study flew one fixed model (40 kt, or hover, at",
         "26.8 ft): `--controller-model study-40kt` / `study-hover` (`model.inversion` 2 / 3)",
         "flies them so, and gives the study's results.",
-        "",
-        table.read_text().rstrip(),
-        "",
-    ]
+    )
 
 
 class ReportError(RuntimeError):
@@ -383,26 +379,16 @@ def write_report(
             "40 kt retraction in 60 s: PI vs PII heave",
             ["cruise40-retract-60s-pi", "cruise40-retract-60s-pii"],
         ),
+    ]
+    # The three morph rates of each morph and heave compensator.
+    pairs += [
         (
-            "cruise40_retract_rates_pii.png",
-            "40 kt retraction over 30, 60, 90 s (PII)",
-            [f"cruise40-retract-{d}s-pii" for d in (30, 60, 90)],
-        ),
-        (
-            "cruise40_retract_rates_pi.png",
-            "40 kt retraction over 30, 60, 90 s (PI)",
-            [f"cruise40-retract-{d}s-pi" for d in (30, 60, 90)],
-        ),
-        (
-            "cruise40_extend_rates_pii.png",
-            "40 kt extension over 30, 60, 90 s (PII)",
-            [f"cruise40-extend-{d}s-pii" for d in (30, 60, 90)],
-        ),
-        (
-            "cruise40_extend_rates_pi.png",
-            "40 kt extension over 30, 60, 90 s (PI)",
-            [f"cruise40-extend-{d}s-pi" for d in (30, 60, 90)],
-        ),
+            f"cruise40_{morph}_rates_{heave}.png",
+            f"40 kt {noun} over 30, 60, 90 s ({heave.upper()})",
+            [f"cruise40-{morph}-{d}s-{heave}" for d in (30, 60, 90)],
+        )
+        for morph, noun in (("retract", "retraction"), ("extend", "extension"))
+        for heave in ("pii", "pi")
     ]
     for file, title, names in pairs:
         have = [n for n in names if n in runs]
