@@ -73,11 +73,29 @@ class LogRecord:
 
 
 @dataclass
-class Logger:
-    """Collects every message the FMU logs; thread-safe."""
+class RecordLog:
+    """The records a C logger callback appends, thread-safe: the FMI 2.0 `Logger` and the
+    FMI 3.0 one (`harness.fmi3`) differ only in their callback."""
 
-    records: list[LogRecord] = field(default_factory=list)
+    records: list = field(default_factory=list)
     _lock: threading.Lock = field(default_factory=threading.Lock)
+
+    def append(self, record) -> None:
+        with self._lock:
+            self.records.append(record)
+
+    def messages(self, min_status: int = OK) -> list[str]:
+        with self._lock:
+            return [r.message for r in self.records if r.status >= min_status]
+
+    def clear(self) -> None:
+        with self._lock:
+            self.records.clear()
+
+
+@dataclass
+class Logger(RecordLog):
+    """Collects every message the FMU logs (`LogRecord`s); thread-safe."""
 
     def __post_init__(self) -> None:
         def callback(env, name, status, category, fmt, arg):
@@ -93,18 +111,9 @@ class Logger:
                 category=(category or b"").decode(errors="replace"),
                 message=text,
             )
-            with self._lock:
-                self.records.append(record)
+            self.append(record)
 
         self.c_callback = LOGGER_TYPE(callback)
-
-    def messages(self, min_status: int = OK) -> list[str]:
-        with self._lock:
-            return [r.message for r in self.records if r.status >= min_status]
-
-    def clear(self) -> None:
-        with self._lock:
-            self.records.clear()
 
 
 def _proto(lib: ctypes.CDLL, name: str, restype, *argtypes) -> None:
@@ -319,8 +328,74 @@ def read_unpacked(root: Path) -> UnpackedFmu:
     )
 
 
-class Instance:
+class CallsAlike:
+    """The calls of an instance that FMI 2.0 and FMI 3.0 make alike but for the functions' names
+    (`harness.fmi3` has the FMI 3.0 `Instance`): a subclass sets `PREFIX` ("fmi2", "fmi3"),
+    `FMU_STATE` (how its names spell "FMU state") and `DESERIALIZE`, and `c` (the loaded
+    library) and `handle` (the instance) on each object."""
+
+    PREFIX: str
+    FMU_STATE: str
+    DESERIALIZE: str
+    c: ctypes.CDLL
+    handle: int | None
+
+    def _fn(self, name: str):
+        """The C function `PREFIX + name`, `FMU_STATE` substituted for "{state}"."""
+        return getattr(self.c, self.PREFIX + name.format(state=self.FMU_STATE))
+
+    def __bool__(self) -> bool:
+        return bool(self.handle)
+
+    def free(self) -> None:
+        if self.handle:
+            self._fn("FreeInstance")(self.handle)
+            self.handle = None
+
+    def exit_init(self) -> int:
+        return self._fn("ExitInitializationMode")(self.handle)
+
+    def set_debug_logging(self, on: bool, categories: list[str]) -> int:
+        arr = (c_char_p * len(categories))(*[c.encode() for c in categories])
+        return self._fn("SetDebugLogging")(self.handle, bool(on), len(categories), arr)
+
+    def terminate(self) -> int:
+        return self._fn("Terminate")(self.handle)
+
+    def reset(self) -> int:
+        return self._fn("Reset")(self.handle)
+
+    # FMU state
+    def get_state(self) -> tuple[int, c_void_p]:
+        state = c_void_p()
+        return self._fn("Get{state}")(self.handle, ctypes.byref(state)), state
+
+    def set_state(self, state: c_void_p) -> int:
+        return self._fn("Set{state}")(self.handle, state)
+
+    def free_state(self, state: c_void_p) -> int:
+        return self._fn("Free{state}")(self.handle, ctypes.byref(state))
+
+    def serialize(self, state: c_void_p) -> tuple[int, bytes]:
+        size = c_size_t()
+        status = self._fn("Serialized{state}Size")(self.handle, state, ctypes.byref(size))
+        if status != OK:
+            return status, b""
+        buf = ctypes.create_string_buffer(size.value)
+        status = self._fn("Serialize{state}")(self.handle, state, buf, size.value)
+        return status, buf.raw
+
+    def deserialize(self, data: bytes) -> tuple[int, c_void_p]:
+        state = c_void_p()
+        buf = ctypes.create_string_buffer(data, len(data))
+        deserialize = self._fn(self.DESERIALIZE + "{state}")
+        return deserialize(self.handle, buf, len(data), ctypes.byref(state)), state
+
+
+class Instance(CallsAlike):
     """One fmi2Component, with typed get/set helpers that return (status, values)."""
+
+    PREFIX, FMU_STATE, DESERIALIZE = "fmi2", "FMUstate", "DeSerialize"
 
     def __init__(
         self,
@@ -333,6 +408,7 @@ class Instance:
         env: int = 0x5EED,
     ):
         self.lib = lib
+        self.c = lib.lib
         self.logger = logger or Logger()
         self.env = env
         self.name = name
@@ -353,14 +429,6 @@ class Instance:
             1 if logging_on else 0,
         )
 
-    def __bool__(self) -> bool:
-        return bool(self.handle)
-
-    def free(self) -> None:
-        if self.handle:
-            self.lib.lib.fmi2FreeInstance(self.handle)
-            self.handle = None
-
     # Lifecycle
     def setup(self, start_time_s: float = 0.0, stop_time_s: float | None = None) -> int:
         return self.lib.lib.fmi2SetupExperiment(
@@ -369,9 +437,6 @@ class Instance:
 
     def enter_init(self) -> int:
         return self.lib.lib.fmi2EnterInitializationMode(self.handle)
-
-    def exit_init(self) -> int:
-        return self.lib.lib.fmi2ExitInitializationMode(self.handle)
 
     def initialize(self, start_time_s: float = 0.0, before_exit=None) -> None:
         """SetupExperiment, EnterInitializationMode, (callback), ExitInitializationMode; all OK."""
@@ -385,18 +450,8 @@ class Instance:
         status = self.exit_init()
         assert status == OK, f"fmi2ExitInitializationMode returned {STATUS_NAMES[status]}"
 
-    def set_debug_logging(self, on: bool, categories: list[str]) -> int:
-        arr = (c_char_p * len(categories))(*[c.encode() for c in categories])
-        return self.lib.lib.fmi2SetDebugLogging(self.handle, int(on), len(categories), arr)
-
     def do_step(self, t_s: float, h_s: float) -> int:
         return self.lib.lib.fmi2DoStep(self.handle, t_s, h_s, 1)
-
-    def terminate(self) -> int:
-        return self.lib.lib.fmi2Terminate(self.handle)
-
-    def reset(self) -> int:
-        return self.lib.lib.fmi2Reset(self.handle)
 
     # Variables
     _C_TYPES = {"Real": c_double, "Integer": c_int, "Boolean": c_int}
@@ -419,32 +474,3 @@ class Instance:
 
     def set_real(self, vrs: list[int], values: list[float]) -> int:
         return self.set("Real", vrs, values)
-
-    # FMU state
-    def get_state(self) -> tuple[int, c_void_p]:
-        state = fmi2FMUstate()
-        status = self.lib.lib.fmi2GetFMUstate(self.handle, ctypes.byref(state))
-        return status, state
-
-    def set_state(self, state: c_void_p) -> int:
-        return self.lib.lib.fmi2SetFMUstate(self.handle, state)
-
-    def free_state(self, state: c_void_p) -> int:
-        return self.lib.lib.fmi2FreeFMUstate(self.handle, ctypes.byref(state))
-
-    def serialize(self, state: c_void_p) -> tuple[int, bytes]:
-        size = c_size_t()
-        status = self.lib.lib.fmi2SerializedFMUstateSize(self.handle, state, ctypes.byref(size))
-        if status != OK:
-            return status, b""
-        buf = ctypes.create_string_buffer(size.value)
-        status = self.lib.lib.fmi2SerializeFMUstate(self.handle, state, buf, size.value)
-        return status, buf.raw
-
-    def deserialize(self, data: bytes) -> tuple[int, c_void_p]:
-        state = fmi2FMUstate()
-        buf = ctypes.create_string_buffer(data, len(data))
-        status = self.lib.lib.fmi2DeSerializeFMUstate(
-            self.handle, buf, len(data), ctypes.byref(state)
-        )
-        return status, state
