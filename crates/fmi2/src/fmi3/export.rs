@@ -1,6 +1,8 @@
 //! The 75 FMI 3.0 C symbols of an FMU, each a one-line forward to [`crate::fmi3::ffi`];
-//! invoked by `export_fmu!` beside the FMI 2.0 ones. The symbols of one shape (the typed
-//! accessors, the refused functions) are written by one arm of [`__fmi3_symbols`] each.
+//! invoked by `export_fmu!` beside the FMI 2.0 ones. The forwards that pass their arguments on
+//! unchanged are written by [`__forward`](crate::__forward) from their C signatures, as the
+//! FMI 2.0 ones; the symbols of one shape (the typed accessors, the refused functions) by one
+//! arm of [`__fmi3_symbols`] each.
 
 /// Define the 75 FMI 3.0 functions (`fmi3Functions.h`) of a cdylib for the model type `$model`.
 /// Called by [`export_fmu!`](crate::export_fmu); not for use on its own.
@@ -18,26 +20,6 @@ macro_rules! export_fmu3 {
             use ::std::ffi::{c_int, c_void};
 
             #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetVersion() -> *const ::std::ffi::c_char {
-                unsafe { ffi3::get_version::<$model>() }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetDebugLogging(
-                instance: fmi3Instance,
-                logging_on: fmi3Boolean,
-                n_categories: usize,
-                categories: *const fmi3String,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::set_debug_logging::<$model>(
-                        instance,
-                        logging_on,
-                        n_categories,
-                        categories,
-                    )
-                }
-            }
-            #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateModelExchange(
                 instance_name: fmi3String,
                 _token: fmi3String,
@@ -53,38 +35,6 @@ macro_rules! export_fmu3 {
                         instance_name,
                         environment,
                         log_message,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
-                instance_name: fmi3String,
-                token: fmi3String,
-                resource_path: fmi3String,
-                visible: fmi3Boolean,
-                logging_on: fmi3Boolean,
-                event_mode_used: fmi3Boolean,
-                early_return_allowed: fmi3Boolean,
-                required_intermediate_variables: *const fmi3ValueReference,
-                n_required_intermediate_variables: usize,
-                environment: fmi3InstanceEnvironment,
-                log_message: Option<fmi3LogMessageCallback>,
-                intermediate_update: Option<fmi3IntermediateUpdateCallback>,
-            ) -> fmi3Instance {
-                unsafe {
-                    ffi3::instantiate_co_simulation::<$model>(
-                        instance_name,
-                        token,
-                        resource_path,
-                        visible,
-                        logging_on,
-                        event_mode_used,
-                        early_return_allowed,
-                        required_intermediate_variables,
-                        n_required_intermediate_variables,
-                        environment,
-                        log_message,
-                        intermediate_update,
                     )
                 }
             }
@@ -111,91 +61,6 @@ macro_rules! export_fmu3 {
                 }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-                unsafe { ffi3::free_instance::<$model>(instance) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterInitializationMode(
-                instance: fmi3Instance,
-                tolerance_defined: fmi3Boolean,
-                tolerance: f64,
-                start_time: f64,
-                stop_time_defined: fmi3Boolean,
-                stop_time: f64,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::enter_initialization_mode::<$model>(
-                        instance,
-                        tolerance_defined,
-                        tolerance,
-                        start_time,
-                        stop_time_defined,
-                        stop_time,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3ExitInitializationMode(
-                instance: fmi3Instance,
-            ) -> fmi3Status {
-                unsafe { ffi3::exit_initialization_mode::<$model>(instance) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
-                unsafe { ffi3::terminate::<$model>(instance) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
-                unsafe { ffi3::reset::<$model>(instance) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetFMUState(
-                instance: fmi3Instance,
-                state: *mut fmi3FMUState,
-            ) -> fmi3Status {
-                unsafe { ffi3::get_fmu_state::<$model>(instance, state) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetFMUState(
-                instance: fmi3Instance,
-                state: fmi3FMUState,
-            ) -> fmi3Status {
-                unsafe { ffi3::set_fmu_state::<$model>(instance, state) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3FreeFMUState(
-                instance: fmi3Instance,
-                state: *mut fmi3FMUState,
-            ) -> fmi3Status {
-                unsafe { ffi3::free_fmu_state::<$model>(instance, state) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
-                instance: fmi3Instance,
-                state: fmi3FMUState,
-                size: *mut usize,
-            ) -> fmi3Status {
-                unsafe { ffi3::serialized_fmu_state_size::<$model>(instance, state, size) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SerializeFMUState(
-                instance: fmi3Instance,
-                state: fmi3FMUState,
-                serialized: *mut fmi3Byte,
-                size: usize,
-            ) -> fmi3Status {
-                unsafe { ffi3::serialize_fmu_state::<$model>(instance, state, serialized, size) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3DeserializeFMUState(
-                instance: fmi3Instance,
-                serialized: *const fmi3Byte,
-                size: usize,
-                state: *mut fmi3FMUState,
-            ) -> fmi3Status {
-                unsafe { ffi3::deserialize_fmu_state::<$model>(instance, serialized, size, state) }
-            }
-            #[no_mangle]
             pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
                 instance: fmi3Instance,
                 _unknowns: *const fmi3ValueReference,
@@ -220,30 +85,79 @@ macro_rules! export_fmu3 {
             ) -> fmi3Status {
                 unsafe { ffi3::get_output_derivatives::<$model>(instance) }
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3DoStep(
-                instance: fmi3Instance,
-                current_communication_point: f64,
-                communication_step_size: f64,
-                no_set_fmu_state_prior_to_current_point: fmi3Boolean,
-                event_handling_needed: *mut fmi3Boolean,
-                terminate_simulation: *mut fmi3Boolean,
-                early_return: *mut fmi3Boolean,
-                last_successful_time: *mut f64,
-            ) -> fmi3Status {
-                unsafe {
-                    ffi3::do_step::<$model>(
-                        instance,
-                        current_communication_point,
-                        communication_step_size,
-                        no_set_fmu_state_prior_to_current_point,
-                        event_handling_needed,
-                        terminate_simulation,
-                        early_return,
-                        last_successful_time,
-                    )
-                }
-            }
+            $crate::__forward!($model;
+                fmi3GetVersion = ffi3::get_version() -> *const ::std::ffi::c_char;
+                fmi3SetDebugLogging = ffi3::set_debug_logging(
+                    instance: fmi3Instance,
+                    logging_on: fmi3Boolean,
+                    n_categories: usize,
+                    categories: *const fmi3String,
+                ) -> fmi3Status;
+                fmi3InstantiateCoSimulation = ffi3::instantiate_co_simulation(
+                    instance_name: fmi3String,
+                    token: fmi3String,
+                    resource_path: fmi3String,
+                    visible: fmi3Boolean,
+                    logging_on: fmi3Boolean,
+                    event_mode_used: fmi3Boolean,
+                    early_return_allowed: fmi3Boolean,
+                    required_intermediate_variables: *const fmi3ValueReference,
+                    n_required_intermediate_variables: usize,
+                    environment: fmi3InstanceEnvironment,
+                    log_message: Option<fmi3LogMessageCallback>,
+                    intermediate_update: Option<fmi3IntermediateUpdateCallback>,
+                ) -> fmi3Instance;
+                fmi3FreeInstance = ffi3::free_instance(instance: fmi3Instance);
+                fmi3EnterInitializationMode = ffi3::enter_initialization_mode(
+                    instance: fmi3Instance,
+                    tolerance_defined: fmi3Boolean,
+                    tolerance: f64,
+                    start_time: f64,
+                    stop_time_defined: fmi3Boolean,
+                    stop_time: f64,
+                ) -> fmi3Status;
+                fmi3ExitInitializationMode =
+                    ffi3::exit_initialization_mode(instance: fmi3Instance) -> fmi3Status;
+                fmi3Terminate = ffi3::terminate(instance: fmi3Instance) -> fmi3Status;
+                fmi3Reset = ffi3::reset(instance: fmi3Instance) -> fmi3Status;
+                fmi3GetFMUState = ffi3::get_fmu_state(
+                    instance: fmi3Instance,
+                    state: *mut fmi3FMUState,
+                ) -> fmi3Status;
+                fmi3SetFMUState = ffi3::set_fmu_state(instance: fmi3Instance, state: fmi3FMUState)
+                    -> fmi3Status;
+                fmi3FreeFMUState = ffi3::free_fmu_state(
+                    instance: fmi3Instance,
+                    state: *mut fmi3FMUState,
+                ) -> fmi3Status;
+                fmi3SerializedFMUStateSize = ffi3::serialized_fmu_state_size(
+                    instance: fmi3Instance,
+                    state: fmi3FMUState,
+                    size: *mut usize,
+                ) -> fmi3Status;
+                fmi3SerializeFMUState = ffi3::serialize_fmu_state(
+                    instance: fmi3Instance,
+                    state: fmi3FMUState,
+                    serialized: *mut fmi3Byte,
+                    size: usize,
+                ) -> fmi3Status;
+                fmi3DeserializeFMUState = ffi3::deserialize_fmu_state(
+                    instance: fmi3Instance,
+                    serialized: *const fmi3Byte,
+                    size: usize,
+                    state: *mut fmi3FMUState,
+                ) -> fmi3Status;
+                fmi3DoStep = ffi3::do_step(
+                    instance: fmi3Instance,
+                    current_communication_point: f64,
+                    communication_step_size: f64,
+                    no_set_fmu_state_prior_to_current_point: fmi3Boolean,
+                    event_handling_needed: *mut fmi3Boolean,
+                    terminate_simulation: *mut fmi3Boolean,
+                    early_return: *mut fmi3Boolean,
+                    last_successful_time: *mut f64,
+                ) -> fmi3Status;
+            );
             $crate::__fmi3_symbols!(typed $model;
                 fmi3GetFloat64 get_float64 *mut fmi3Float64;
                 fmi3GetInt32 get_int32 *mut fmi3Int32;
