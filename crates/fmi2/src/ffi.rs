@@ -485,6 +485,29 @@ unsafe fn state_ref<'a>(s: fmi2FMUstate) -> Option<&'a mut FmuState> {
     (st.tag == FMU_STATE_TAG).then_some(st)
 }
 
+/// Writes an image into the handle `*slot` with `fill`: into a new handle if `*slot` is NULL
+/// (stored in `*slot`), else into the one it holds; `false`, nothing written, if that is not one
+/// of ours.
+unsafe fn store_image(slot: &mut fmi2FMUstate, fill: impl FnOnce(&mut Vec<u8>)) -> bool {
+    if slot.is_null() {
+        let mut image = Vec::new();
+        fill(&mut image);
+        *slot = Box::into_raw(Box::new(FmuState {
+            tag: FMU_STATE_TAG,
+            image,
+        }))
+        .cast();
+        return true;
+    }
+    match unsafe { state_ref(*slot) } {
+        Some(st) => {
+            fill(&mut st.image);
+            true
+        }
+        None => false,
+    }
+}
+
 /// `fmi2GetFMUstate`: saves the instance (layer and model) into `*state`, a new handle if it is
 /// NULL, otherwise overwriting the handle it holds. Refused in the Error state.
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
@@ -495,20 +518,9 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
         }
         // SAFETY: non-NULL pointer to the master's handle variable.
         let slot = unsafe { &mut *state };
-        if slot.is_null() {
-            let mut image = Vec::new();
-            inst.save_image(&mut image);
-            *slot = Box::into_raw(Box::new(FmuState {
-                tag: FMU_STATE_TAG,
-                image,
-            }))
-            .cast();
-        } else {
-            // The standard lets the master hand back a previous state to be overwritten.
-            let Some(st) = (unsafe { state_ref(*slot) }) else {
-                return inst.refuse(f, "*FMUstate is not an FMU state of this FMU");
-            };
-            inst.save_image(&mut st.image);
+        // The standard lets the master hand back a previous state to be overwritten.
+        if !unsafe { store_image(slot, |image| inst.save_image(image)) } {
+            return inst.refuse(f, "*FMUstate is not an FMU state of this FMU");
         }
         fmi2Status::Ok
     })
@@ -621,25 +633,25 @@ pub unsafe fn de_serialize_fmu_state<M: Model>(
         }
         // SAFETY: non-NULL pointer to the master's handle variable.
         let slot = unsafe { &mut *state };
-        if slot.is_null() {
-            let image = bytes.to_vec();
-            *slot = Box::into_raw(Box::new(FmuState {
-                tag: FMU_STATE_TAG,
-                image,
-            }))
-            .cast();
-        } else {
-            let Some(st) = (unsafe { state_ref(*slot) }) else {
-                return inst.refuse(f, "*FMUstate is not an FMU state of this FMU");
-            };
-            st.image.clear();
-            st.image.extend_from_slice(bytes);
+        let copied = unsafe {
+            store_image(slot, |image| {
+                image.clear();
+                image.extend_from_slice(bytes);
+            })
+        };
+        if !copied {
+            return inst.refuse(f, "*FMUstate is not an FMU state of this FMU");
         }
         fmi2Status::Ok
     })
 }
 
 // ------------------------------------------------------------------ not supported
+
+/// A function the FMU does not provide, allowed in the instance's state: fmi2Error, `why` logged.
+unsafe fn refused<M: Model>(c: fmi2Component, f: Function, why: &str) -> fmi2Status {
+    with_instance::<M>(c, f, |inst| inst.refuse(f, why))
+}
 
 /// `fmi2GetDirectionalDerivative`: refused with fmi2Error (providesDirectionalDerivative is false).
 pub unsafe fn get_directional_derivative<M: Model>(
@@ -651,10 +663,11 @@ pub unsafe fn get_directional_derivative<M: Model>(
     _dv_known: *const fmi2Real,
     _dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
-    let f = Function::GetDirectionalDerivative;
-    with_instance::<M>(c, f, |inst| {
-        inst.refuse(f, "not supported (providesDirectionalDerivative is false)")
-    })
+    refused::<M>(
+        c,
+        Function::GetDirectionalDerivative,
+        "not supported (providesDirectionalDerivative is false)",
+    )
 }
 
 /// `fmi2SetRealInputDerivatives`: refused with fmi2Error (canInterpolateInputs is false).
@@ -665,10 +678,11 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
-    let f = Function::SetRealInputDerivatives;
-    with_instance::<M>(c, f, |inst| {
-        inst.refuse(f, "not supported (canInterpolateInputs is false)")
-    })
+    refused::<M>(
+        c,
+        Function::SetRealInputDerivatives,
+        "not supported (canInterpolateInputs is false)",
+    )
 }
 
 /// `fmi2GetRealOutputDerivatives`: refused with fmi2Error (maxOutputDerivativeOrder is 0).
@@ -679,10 +693,11 @@ pub unsafe fn get_real_output_derivatives<M: Model>(
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    let f = Function::GetRealOutputDerivatives;
-    with_instance::<M>(c, f, |inst| {
-        inst.refuse(f, "not supported (maxOutputDerivativeOrder is 0)")
-    })
+    refused::<M>(
+        c,
+        Function::GetRealOutputDerivatives,
+        "not supported (maxOutputDerivativeOrder is 0)",
+    )
 }
 
 /// `fmi2CancelStep`: always fmi2Error (steps are synchronous, so no step is ever pending).
@@ -739,58 +754,39 @@ unsafe fn status_query<M: Model, T>(
     })
 }
 
-/// `fmi2GetStatus`: fmi2Discard for every kind (its kinds concern pending steps, and steps never
-/// return fmi2Pending).
-pub unsafe fn get_status<M: Model>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Status,
-) -> fmi2Status {
-    status_query::<M, _>(c, Function::GetStatus, kind, value, |_, _| None)
+/// The five status queries, each a [`status_query`] of its value type with what it answers.
+macro_rules! status_functions {
+    ($(
+        $(#[$doc:meta])* $name:ident, $f:ident, $value:ty, |$inst:pat_param, $k:pat_param| $known:expr;
+    )*) => {$(
+        $(#[$doc])*
+        pub unsafe fn $name<M: Model>(
+            c: fmi2Component,
+            kind: fmi2StatusKind,
+            value: *mut $value,
+        ) -> fmi2Status {
+            status_query::<M, _>(c, Function::$f, kind, value, |$inst: &Instance<M>, $k| $known)
+        }
+    )*};
 }
 
-/// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime`, s, the time a discarded step stopped at (the
-/// instance's time otherwise); other kinds: fmi2Discard.
-pub unsafe fn get_real_status<M: Model>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    status_query::<M, _>(c, Function::GetRealStatus, kind, value, |inst, k| {
+status_functions! {
+    /// `fmi2GetStatus`: fmi2Discard for every kind (its kinds concern pending steps, and steps
+    /// never return fmi2Pending).
+    get_status, GetStatus, fmi2Status, |_, _| None;
+    /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime`, s, the time a discarded step stopped at (the
+    /// instance's time otherwise); other kinds: fmi2Discard.
+    get_real_status, GetRealStatus, fmi2Real, |inst, k| {
         (k == FMI2_LAST_SUCCESSFUL_TIME).then_some(inst.last_successful_time)
-    })
-}
-
-/// `fmi2GetIntegerStatus`: no Integer status kind exists; fmi2Discard.
-pub unsafe fn get_integer_status<M: Model>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
-    status_query::<M, _>(c, Function::GetIntegerStatus, kind, value, |_, _| None)
-}
-
-/// `fmi2GetBooleanStatus`: `fmi2Terminated`, true when the model asked the master to stop; other
-/// kinds: fmi2Discard.
-pub unsafe fn get_boolean_status<M: Model>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    status_query::<M, _>(c, Function::GetBooleanStatus, kind, value, |inst, k| {
-        (k == FMI2_TERMINATED).then_some(if inst.terminated {
-            FMI2_TRUE
-        } else {
-            FMI2_FALSE
-        })
-    })
-}
-
-/// `fmi2GetStringStatus`: fmi2Discard (its one kind, `fmi2PendingStatus`, concerns pending steps).
-pub unsafe fn get_string_status<M: Model>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2String,
-) -> fmi2Status {
-    status_query::<M, _>(c, Function::GetStringStatus, kind, value, |_, _| None)
+    };
+    /// `fmi2GetIntegerStatus`: no Integer status kind exists; fmi2Discard.
+    get_integer_status, GetIntegerStatus, fmi2Integer, |_, _| None;
+    /// `fmi2GetBooleanStatus`: `fmi2Terminated`, true when the model asked the master to stop;
+    /// other kinds: fmi2Discard.
+    get_boolean_status, GetBooleanStatus, fmi2Boolean, |inst, k| {
+        (k == FMI2_TERMINATED).then_some(if inst.terminated { FMI2_TRUE } else { FMI2_FALSE })
+    };
+    /// `fmi2GetStringStatus`: fmi2Discard (its one kind, `fmi2PendingStatus`, concerns pending
+    /// steps).
+    get_string_status, GetStringStatus, fmi2String, |_, _| None;
 }

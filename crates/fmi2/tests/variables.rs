@@ -11,41 +11,22 @@ use std::ptr;
 fn zero_length_calls_accept_null_arrays() {
     let fmu = Fmu::<Lag>::new("z");
     fmu.init(0.0);
-    unsafe {
-        let c = fmu.c;
-        assert_eq!(
-            ffi::get_real::<Lag>(c, ptr::null(), 0, ptr::null_mut()),
-            fmi2Status::Ok
-        );
-        assert_eq!(
-            ffi::get_integer::<Lag>(c, ptr::null(), 0, ptr::null_mut()),
-            fmi2Status::Ok
-        );
-        assert_eq!(
-            ffi::get_boolean::<Lag>(c, ptr::null(), 0, ptr::null_mut()),
-            fmi2Status::Ok
-        );
-        assert_eq!(
-            ffi::get_string::<Lag>(c, ptr::null(), 0, ptr::null_mut()),
-            fmi2Status::Ok
-        );
-        assert_eq!(
-            ffi::set_real::<Lag>(c, ptr::null(), 0, ptr::null()),
-            fmi2Status::Ok
-        );
-        assert_eq!(
-            ffi::set_integer::<Lag>(c, ptr::null(), 0, ptr::null()),
-            fmi2Status::Ok
-        );
-        assert_eq!(
-            ffi::set_boolean::<Lag>(c, ptr::null(), 0, ptr::null()),
-            fmi2Status::Ok
-        );
-        assert_eq!(
-            ffi::set_string::<Lag>(c, ptr::null(), 0, ptr::null()),
-            fmi2Status::Ok
-        );
-    }
+    let c = fmu.c;
+    let (vrs, n) = (ptr::null(), 0);
+    // Get and set of each type: Real, Integer, Boolean, String.
+    let statuses = unsafe {
+        [
+            ffi::get_real::<Lag>(c, vrs, n, ptr::null_mut()),
+            ffi::get_integer::<Lag>(c, vrs, n, ptr::null_mut()),
+            ffi::get_boolean::<Lag>(c, vrs, n, ptr::null_mut()),
+            ffi::get_string::<Lag>(c, vrs, n, ptr::null_mut()),
+            ffi::set_real::<Lag>(c, vrs, n, ptr::null()),
+            ffi::set_integer::<Lag>(c, vrs, n, ptr::null()),
+            ffi::set_boolean::<Lag>(c, vrs, n, ptr::null()),
+            ffi::set_string::<Lag>(c, vrs, n, ptr::null()),
+        ]
+    };
+    assert_eq!(statuses, [fmi2Status::Ok; 8]);
     assert!(fmu.errors().is_empty());
 }
 
