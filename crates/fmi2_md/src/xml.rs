@@ -3,7 +3,7 @@
 //! always gives byte-identical XML.
 
 use crate::error::MdError;
-use crate::model::{ModelDescription, ScalarVariable, Value};
+use crate::model::{ModelDescription, ScalarVariable};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 
@@ -52,14 +52,8 @@ pub(crate) fn flag(b: bool) -> &'static str {
 /// [`MdError::Xml`] if the writer fails (it writes to memory, so only on a writer bug).
 pub fn model_description_xml(md: &ModelDescription) -> Result<String, MdError> {
     let mut x = Xml::new();
-    x.event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let m = &md.model;
-    let mut root = BytesStart::new("fmiModelDescription");
-    root.push_attribute(("fmiVersion", "2.0"));
-    root.push_attribute(("modelName", m.model_name.as_str()));
-    root.push_attribute(("guid", md.guid.as_str()));
-    info_attributes(&mut root, m);
-    root.push_attribute(("variableNamingConvention", "structured"));
+    let mut root = root_element(&mut x, md, "2.0", "guid")?;
     root.push_attribute(("numberOfEventIndicators", "0"));
     x.start(root)?;
 
@@ -111,6 +105,74 @@ pub fn model_description_xml(md: &ModelDescription) -> Result<String, MdError> {
     x.end("fmiModelDescription")?;
 
     x.finish()
+}
+
+/// The XML declaration, written, and the root element `fmiModelDescription` of FMI
+/// `fmi_version`, not yet written: the version, the model name, the GUID under `token` (FMI 2.0
+/// `guid`, FMI 3.0 `instantiationToken`), the descriptive attributes and the naming convention.
+pub(crate) fn root_element(
+    x: &mut Xml,
+    md: &ModelDescription,
+    fmi_version: &str,
+    token: &str,
+) -> Result<BytesStart<'static>, MdError> {
+    x.event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let m = &md.model;
+    let mut root = BytesStart::new("fmiModelDescription");
+    root.push_attribute(("fmiVersion", fmi_version));
+    root.push_attribute(("modelName", m.model_name.as_str()));
+    root.push_attribute((token, md.guid.as_str()));
+    info_attributes(&mut root, m);
+    root.push_attribute(("variableNamingConvention", "structured"));
+    Ok(root)
+}
+
+/// The attributes of a variable that FMI 2.0 (`ScalarVariable`) and FMI 3.0 (the type's element)
+/// write alike: name, value reference, description, causality, variability, initial.
+pub(crate) fn variable_attributes(e: &mut BytesStart<'_>, v: &ScalarVariable) {
+    let vr = v.vr.to_string();
+    e.push_attribute(("name", v.name.as_str()));
+    e.push_attribute(("valueReference", vr.as_str()));
+    e.push_attribute(("description", v.description.as_str()));
+    e.push_attribute(("causality", v.causality.as_str()));
+    e.push_attribute(("variability", v.variability.as_str()));
+    if let Some(i) = v.initial {
+        e.push_attribute(("initial", i.as_str()));
+    }
+}
+
+/// The attributes of a variable's type that FMI 2.0 (the type's child element) and FMI 3.0 (the
+/// type's element) write alike: unit, display unit, min, max.
+pub(crate) fn type_attributes(t: &mut BytesStart<'_>, v: &ScalarVariable) {
+    if let Some(u) = &v.unit {
+        t.push_attribute(("unit", u.as_str()));
+    }
+    if let Some(d) = &v.display_unit {
+        t.push_attribute(("displayUnit", d.as_str()));
+    }
+    for (name, value) in [("min", &v.min), ("max", &v.max)] {
+        if let Some(s) = value.as_ref().map(ToString::to_string) {
+            t.push_attribute((name, s.as_str()));
+        }
+    }
+}
+
+/// An `Unknown` (FMI 2.0) or `Output` / `InitialUnknown` (FMI 3.0) element: `key` (`index` or
+/// `valueReference`) and the dependencies, each written by `id` (a variable found by name).
+pub(crate) fn unknown_element(
+    x: &mut Xml,
+    element: &str,
+    key: (&str, String),
+    dependencies: Option<&[String]>,
+    id: impl Fn(&str) -> Option<String>,
+) -> Result<(), MdError> {
+    let mut e = BytesStart::new(element);
+    e.push_attribute((key.0, key.1.as_str()));
+    let deps = dependencies.map(|d| d.iter().filter_map(|n| id(n)).collect::<Vec<_>>().join(" "));
+    if let Some(d) = &deps {
+        e.push_attribute(("dependencies", d.as_str()));
+    }
+    x.empty(e)
 }
 
 /// The root's descriptive attributes, alike in FMI 2.0 and 3.0.
@@ -209,32 +271,11 @@ fn scalar_variable(x: &mut Xml, index: usize, v: &ScalarVariable) -> Result<(), 
         " index {index} "
     ))))?;
     let mut e = BytesStart::new("ScalarVariable");
-    let vr = v.vr.to_string();
-    e.push_attribute(("name", v.name.as_str()));
-    e.push_attribute(("valueReference", vr.as_str()));
-    e.push_attribute(("description", v.description.as_str()));
-    e.push_attribute(("causality", v.causality.as_str()));
-    e.push_attribute(("variability", v.variability.as_str()));
-    if let Some(i) = v.initial {
-        e.push_attribute(("initial", i.as_str()));
-    }
+    variable_attributes(&mut e, v);
     x.start(e)?;
     let mut t = BytesStart::new(v.ty.as_str());
-    if let Some(u) = &v.unit {
-        t.push_attribute(("unit", u.as_str()));
-    }
-    if let Some(d) = &v.display_unit {
-        t.push_attribute(("displayUnit", d.as_str()));
-    }
-    let text = |o: &Option<Value>| o.as_ref().map(ToString::to_string);
-    let (min, max, start) = (text(&v.min), text(&v.max), text(&v.start));
-    if let Some(s) = &min {
-        t.push_attribute(("min", s.as_str()));
-    }
-    if let Some(s) = &max {
-        t.push_attribute(("max", s.as_str()));
-    }
-    if let Some(s) = &start {
+    type_attributes(&mut t, v);
+    if let Some(s) = v.start.as_ref().map(ToString::to_string) {
         t.push_attribute(("start", s.as_str()));
     }
     x.empty(t)?;
@@ -247,18 +288,11 @@ fn unknown(
     index: usize,
     dependencies: Option<&[String]>,
 ) -> Result<(), MdError> {
-    let mut e = BytesStart::new("Unknown");
-    let idx = index.to_string();
-    e.push_attribute(("index", idx.as_str()));
-    let deps = dependencies.map(|d| {
-        d.iter()
-            .filter_map(|n| md.index_of(n))
-            .map(|i| i.to_string())
-            .collect::<Vec<_>>()
-            .join(" ")
-    });
-    if let Some(d) = &deps {
-        e.push_attribute(("dependencies", d.as_str()));
-    }
-    x.empty(e)
+    unknown_element(
+        x,
+        "Unknown",
+        ("index", index.to_string()),
+        dependencies,
+        |n| md.index_of(n).map(|i| i.to_string()),
+    )
 }

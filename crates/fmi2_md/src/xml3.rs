@@ -14,8 +14,10 @@
 
 use crate::error::MdError;
 use crate::model::{ModelDescription, ScalarVariable, Value, VarType};
-use crate::xml::{common_sections, flag, info_attributes, Xml};
-use quick_xml::events::{BytesDecl, BytesStart, Event};
+use crate::xml::{
+    common_sections, flag, root_element, type_attributes, unknown_element, variable_attributes, Xml,
+};
+use quick_xml::events::BytesStart;
 
 /// The FMI 3.0 element name of a base type.
 #[must_use]
@@ -34,14 +36,8 @@ pub fn element_name(ty: VarType) -> &'static str {
 /// [`MdError::Xml`] if the writer fails (it writes to memory, so only on a writer bug).
 pub fn model_description_xml(md: &ModelDescription) -> Result<String, MdError> {
     let mut x = Xml::new();
-    x.event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let m = &md.model;
-    let mut root = BytesStart::new("fmiModelDescription");
-    root.push_attribute(("fmiVersion", "3.0"));
-    root.push_attribute(("modelName", m.model_name.as_str()));
-    root.push_attribute(("instantiationToken", md.guid.as_str()));
-    info_attributes(&mut root, m);
-    root.push_attribute(("variableNamingConvention", "structured"));
+    let root = root_element(&mut x, md, "3.0", "instantiationToken")?;
     x.start(root)?;
 
     let mut cs = BytesStart::new("CoSimulation");
@@ -96,29 +92,8 @@ pub fn model_description_xml(md: &ModelDescription) -> Result<String, MdError> {
 
 fn variable(x: &mut Xml, v: &ScalarVariable) -> Result<(), MdError> {
     let mut e = BytesStart::new(element_name(v.ty));
-    let vr = v.vr.to_string();
-    e.push_attribute(("name", v.name.as_str()));
-    e.push_attribute(("valueReference", vr.as_str()));
-    e.push_attribute(("description", v.description.as_str()));
-    e.push_attribute(("causality", v.causality.as_str()));
-    e.push_attribute(("variability", v.variability.as_str()));
-    if let Some(i) = v.initial {
-        e.push_attribute(("initial", i.as_str()));
-    }
-    if let Some(u) = &v.unit {
-        e.push_attribute(("unit", u.as_str()));
-    }
-    if let Some(d) = &v.display_unit {
-        e.push_attribute(("displayUnit", d.as_str()));
-    }
-    let text = |o: &Option<Value>| o.as_ref().map(ToString::to_string);
-    let (min, max) = (text(&v.min), text(&v.max));
-    if let Some(s) = &min {
-        e.push_attribute(("min", s.as_str()));
-    }
-    if let Some(s) = &max {
-        e.push_attribute(("max", s.as_str()));
-    }
+    variable_attributes(&mut e, v);
+    type_attributes(&mut e, v);
     match &v.start {
         // FMI 3.0 gives a String its start value as a child element.
         Some(Value::String(s)) => {
@@ -144,18 +119,8 @@ fn unknown(
     v: &ScalarVariable,
     dependencies: Option<&[String]>,
 ) -> Result<(), MdError> {
-    let mut e = BytesStart::new(element);
-    let vr = v.vr.to_string();
-    e.push_attribute(("valueReference", vr.as_str()));
-    let deps = dependencies.map(|d| {
-        d.iter()
-            .filter_map(|n| md.variable(n))
-            .map(|d| d.vr.to_string())
-            .collect::<Vec<_>>()
-            .join(" ")
-    });
-    if let Some(d) = &deps {
-        e.push_attribute(("dependencies", d.as_str()));
-    }
-    x.empty(e)
+    let key = ("valueReference", v.vr.to_string());
+    unknown_element(x, element, key, dependencies, |n| {
+        md.variable(n).map(|d| d.vr.to_string())
+    })
 }
