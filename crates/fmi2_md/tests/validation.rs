@@ -45,6 +45,24 @@ unit = "m"
 description = "an output"
 "#;
 
+const INPUT: &str = r#"
+[[variables]]
+name = "u"
+vr = 3
+type = "Real"
+causality = "input"
+start = 0.0
+description = "an input"
+"#;
+
+/// [`INPUT`] with `line` after its causality.
+fn input_with(line: &str) -> String {
+    INPUT.replace(
+        "causality = \"input\"",
+        &format!("causality = \"input\"\n{line}"),
+    )
+}
+
 fn parse(text: &str) -> Result<ModelDescription, MdError> {
     ModelDescription::from_toml_str(text, "test.toml")
 }
@@ -54,6 +72,14 @@ fn errors(text: &str) -> Vec<E> {
         Err(MdError::Invalid { errors, .. }) => errors,
         other => panic!("expected validation errors, got {other:?}"),
     }
+}
+
+/// Asserts that the table `$text` is refused, one of its errors matching `$pattern`.
+macro_rules! assert_refused {
+    ($text:expr, $($pattern:tt)+) => {{
+        let errors = errors(&$text);
+        assert!(errors.iter().any(|e| matches!(e, $($pattern)+)), "{errors:?}");
+    }};
 }
 
 fn with(vars: &[&str]) -> String {
@@ -77,9 +103,10 @@ fn the_minimal_table_is_valid() {
 #[test]
 fn duplicate_value_reference_across_types() {
     let dup = OUTPUT.replace("vr = 2", "vr = 1");
-    assert!(errors(&with(&[PARAM, &dup]))
-        .iter()
-        .any(|e| matches!(e, E::DuplicateValueReference { vr: 1, .. })));
+    assert_refused!(
+        with(&[PARAM, &dup]),
+        E::DuplicateValueReference { vr: 1, .. }
+    );
     // The same number on another base type is refused too: FMI 3.0 needs value references
     // unique across types, and the table writes both versions.
     let int = r#"
@@ -92,23 +119,24 @@ variability = "fixed"
 start = 3
 description = "a count"
 "#;
-    assert!(errors(&with(&[PARAM, int])).iter().any(|e| matches!(
-        e,
+    assert_refused!(
+        with(&[PARAM, int]),
         E::DuplicateValueReference {
             vr: 1,
             ty: "Integer",
             ..
         }
-    )));
+    );
     parse(&with(&[PARAM, &int.replace("vr = 1", "vr = 7")])).unwrap();
 }
 
 #[test]
 fn value_reference_zero_is_reserved_for_time() {
     let zero = OUTPUT.replace("vr = 2", "vr = 0");
-    assert!(errors(&with(&[PARAM, &zero]))
-        .iter()
-        .any(|e| matches!(e, E::ReservedValueReference { vr: 0, .. })));
+    assert_refused!(
+        with(&[PARAM, &zero]),
+        E::ReservedValueReference { vr: 0, .. }
+    );
 }
 
 #[test]
@@ -120,9 +148,7 @@ fn duplicate_names() {
 #[test]
 fn names_that_collide_as_rust_constants() {
     let other = OUTPUT.replace("y.length", "p_length");
-    assert!(errors(&with(&[PARAM, &other]))
-        .iter()
-        .any(|e| matches!(e, E::IdentifierCollision { .. })));
+    assert_refused!(with(&[PARAM, &other]), E::IdentifierCollision { .. });
 }
 
 #[test]
@@ -138,31 +164,22 @@ fn bad_names() {
 fn illegal_causality_variability() {
     // FMI 2.0 2.2.7: a parameter cannot be continuous, an input cannot be fixed.
     let p = PARAM.replace("variability = \"fixed\"", "variability = \"continuous\"");
-    assert!(errors(&with(&[&p])).iter().any(|e| matches!(
-        e,
+    assert_refused!(
+        with(&[&p]),
         E::IllegalCombination {
             causality: "parameter",
             variability: "continuous",
             ..
         }
-    )));
-    let input = r#"
-[[variables]]
-name = "u"
-vr = 3
-type = "Real"
-causality = "input"
-variability = "fixed"
-start = 0.0
-description = "an input"
-"#;
-    assert!(errors(&with(&[input])).iter().any(|e| matches!(
-        e,
+    );
+    let input = input_with("variability = \"fixed\"");
+    assert_refused!(
+        with(&[&input]),
         E::IllegalCombination {
             causality: "input",
             ..
         }
-    )));
+    );
 }
 
 #[test]
@@ -187,30 +204,21 @@ fn illegal_initial() {
         "variability = \"fixed\"",
         "variability = \"fixed\"\ninitial = \"calculated\"",
     );
-    assert!(errors(&with(&[&p])).iter().any(|e| matches!(
-        e,
+    assert_refused!(
+        with(&[&p]),
         E::IllegalInitial {
             initial: "calculated",
             ..
         }
-    )));
-    let input = r#"
-[[variables]]
-name = "u"
-vr = 3
-type = "Real"
-causality = "input"
-initial = "exact"
-start = 0.0
-description = "an input"
-"#;
-    assert!(errors(&with(&[input])).iter().any(|e| matches!(
-        e,
+    );
+    let input = input_with("initial = \"exact\"");
+    assert_refused!(
+        with(&[&input]),
         E::IllegalInitial {
             causality: "input",
             ..
         }
-    )));
+    );
 }
 
 #[test]
@@ -219,15 +227,8 @@ fn start_required_and_forbidden() {
     assert!(errors(&with(&[&p])).contains(&E::MissingStart {
         name: "p.length".into()
     }));
-    let input = r#"
-[[variables]]
-name = "u"
-vr = 3
-type = "Real"
-causality = "input"
-description = "an input"
-"#;
-    assert!(errors(&with(&[input])).contains(&E::MissingStart { name: "u".into() }));
+    let input = INPUT.replace("start = 0.0\n", "");
+    assert!(errors(&with(&[&input])).contains(&E::MissingStart { name: "u".into() }));
     let approx = OUTPUT.replace(
         "causality = \"output\"",
         "causality = \"output\"\ninitial = \"approx\"",
@@ -249,9 +250,7 @@ fn units_must_exist_and_display_units_belong_to_them() {
         unit: "kg".into()
     }));
     let p = PARAM.replace("displayUnit = \"ft\"", "displayUnit = \"deg\"");
-    assert!(errors(&with(&[&p]))
-        .iter()
-        .any(|e| matches!(e, E::UnknownDisplayUnit { .. })));
+    assert_refused!(with(&[&p]), E::UnknownDisplayUnit { .. });
     let p = PARAM.replace("unit = \"m\"\n", "");
     assert!(errors(&with(&[&p])).contains(&E::DisplayUnitWithoutUnit {
         name: "p.length".into()
@@ -263,15 +262,11 @@ fn units_must_exist_and_display_units_belong_to_them() {
 #[test]
 fn start_within_min_max() {
     let p = PARAM.replace("start = 1.0", "start = 3.0");
-    assert!(errors(&with(&[&p]))
-        .iter()
-        .any(|e| matches!(e, E::StartOutOfRange { .. })));
+    assert_refused!(with(&[&p]), E::StartOutOfRange { .. });
     let p = PARAM
         .replace("min = 0.0", "min = 5.0")
         .replace("start = 1.0", "start = 5.0");
-    assert!(errors(&with(&[&p]))
-        .iter()
-        .any(|e| matches!(e, E::MinAboveMax { .. })));
+    assert_refused!(with(&[&p]), E::MinAboveMax { .. });
     // On the bounds is inside.
     let p = PARAM.replace("start = 1.0", "start = 2.0");
     parse(&with(&[&p])).unwrap();
@@ -280,13 +275,9 @@ fn start_within_min_max() {
 #[test]
 fn typed_values() {
     let p = PARAM.replace("start = 1.0", "start = true");
-    assert!(errors(&with(&[&p]))
-        .iter()
-        .any(|e| matches!(e, E::WrongValueType { field: "start", .. })));
+    assert_refused!(with(&[&p]), E::WrongValueType { field: "start", .. });
     let p = PARAM.replace("start = 1.0", "start = nan");
-    assert!(errors(&with(&[&p]))
-        .iter()
-        .any(|e| matches!(e, E::NonFinite { field: "start", .. })));
+    assert_refused!(with(&[&p]), E::NonFinite { field: "start", .. });
     // An integer written for a Real is accepted.
     let p = PARAM.replace("start = 1.0", "start = 1");
     parse(&with(&[&p])).unwrap();
@@ -302,9 +293,7 @@ fn descriptions_and_dependencies() {
         "unit = \"m\"",
         "unit = \"m\"\ndependencies = [\"p.length\"]",
     );
-    assert!(errors(&with(&[PARAM, &o]))
-        .iter()
-        .any(|e| matches!(e, E::BadDependency { .. })));
+    assert_refused!(with(&[PARAM, &o]), E::BadDependency { .. });
     let p = PARAM.replace("max = 2.0", "max = 2.0\ndependencies = []");
     assert!(errors(&with(&[&p])).contains(&E::DependenciesOnNonOutput {
         name: "p.length".into()
@@ -316,9 +305,7 @@ fn unknown_keys_and_bad_experiment() {
     let typo = PARAM.replace("displayUnit", "displayunit");
     assert!(matches!(parse(&with(&[&typo])), Err(MdError::Parse { .. })));
     let bad = with(&[PARAM]).replace("stopTime = 1.0", "stopTime = -1.0");
-    assert!(errors(&bad)
-        .iter()
-        .any(|e| matches!(e, E::BadExperiment(_))));
+    assert_refused!(bad, E::BadExperiment(_));
     assert!(errors(HEADER).contains(&E::NoVariables));
 }
 
