@@ -43,6 +43,23 @@ pub enum PayloadError {
     },
 }
 
+/// Why a fixed-size model image was refused before its fields were read
+/// ([`PayloadReader::fixed_image`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Error)]
+pub enum ImageError {
+    /// The image is not of the format's size.
+    #[error("expected {expected} bytes, got {got}")]
+    Length {
+        /// The format's size.
+        expected: usize,
+        /// The size given.
+        got: usize,
+    },
+    /// The first byte is not the format's version.
+    #[error("unknown format version {0}")]
+    Version(u8),
+}
+
 /// Appends fields to a payload, little-endian: numbers as their IEEE bytes, flags as one byte
 /// 0 / 1, text as a u32 byte length and its UTF-8.
 #[derive(Debug, Default)]
@@ -121,6 +138,27 @@ impl<'a> PayloadReader<'a> {
     /// A reader at the first byte of `bytes`.
     pub fn new(bytes: &'a [u8]) -> Self {
         Self { bytes, at: 0 }
+    }
+    /// A reader of a model's fixed-size image: `bytes` must be `len` long (`len` at least 1) and
+    /// start with the format's `version`; the reader is past that byte.
+    ///
+    /// # Errors
+    /// [`ImageError::Length`] for another size, then [`ImageError::Version`] for another version.
+    pub fn fixed_image(bytes: &'a [u8], len: usize, version: u8) -> Result<Self, ImageError> {
+        if bytes.len() != len {
+            return Err(ImageError::Length {
+                expected: len,
+                got: bytes.len(),
+            });
+        }
+        match bytes.first() {
+            Some(&v) if v == version => Ok(Self { bytes, at: 1 }),
+            Some(&v) => Err(ImageError::Version(v)),
+            None => Err(ImageError::Length {
+                expected: len,
+                got: 0,
+            }),
+        }
     }
     /// The offset of the next field (for a model's own errors that name a byte).
     pub fn position(&self) -> usize {
@@ -277,5 +315,45 @@ mod tests {
         let mut r = PayloadReader::new(&b);
         r.take(38).unwrap();
         assert_eq!(r.finish(), Err(PayloadError::Trailing { extra: 1 }));
+    }
+
+    #[test]
+    fn a_fixed_image_is_checked_for_its_size_then_its_version() {
+        let b = sample();
+        let mut r = PayloadReader::fixed_image(&b, 39, 3).unwrap();
+        assert_eq!(r.position(), 1);
+        let mut xs = [0.0; 2];
+        r.fill(&mut xs).unwrap();
+        assert_eq!(xs, [1.5, -2.25]);
+        let short = PayloadReader::fixed_image(&b[..38], 39, 3).map(|r| r.position());
+        assert_eq!(
+            short,
+            Err(ImageError::Length {
+                expected: 39,
+                got: 38
+            })
+        );
+        let empty = PayloadReader::fixed_image(&[], 39, 3).map(|r| r.position());
+        assert_eq!(
+            empty,
+            Err(ImageError::Length {
+                expected: 39,
+                got: 0
+            })
+        );
+        let other = PayloadReader::fixed_image(&b, 39, 4).map(|r| r.position());
+        assert_eq!(other, Err(ImageError::Version(3)));
+        assert_eq!(
+            ImageError::Length {
+                expected: 39,
+                got: 38
+            }
+            .to_string(),
+            "expected 39 bytes, got 38"
+        );
+        assert_eq!(
+            ImageError::Version(3).to_string(),
+            "unknown format version 3"
+        );
     }
 }

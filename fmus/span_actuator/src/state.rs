@@ -5,7 +5,7 @@
 
 use crate::{Running, Settings};
 use actuator::Actuator;
-use fmi2::payload::{PayloadError, PayloadReader, PayloadWriter};
+use fmi2::payload::{ImageError, PayloadError, PayloadReader, PayloadWriter};
 
 const VERSION: u8 = 1;
 /// version + 8 f64 settings + i32 shape + bool + f64 start + bool running + 3 f64 + 2 bool.
@@ -13,10 +13,8 @@ const LEN: usize = 1 + 8 * 8 + 4 + 1 + 8 + 1 + 3 * 8 + 2;
 
 #[derive(Debug, thiserror::Error)]
 pub(crate) enum StateError {
-    #[error("SpanActuator state: expected {LEN} bytes, got {0}")]
-    Length(usize),
-    #[error("SpanActuator state: unknown format version {0}")]
-    Version(u8),
+    #[error("SpanActuator state: {0}")]
+    Image(#[from] ImageError),
     #[error("SpanActuator state: {0}")]
     Payload(#[from] PayloadError),
     #[error("SpanActuator state: {0}")]
@@ -50,14 +48,7 @@ pub(crate) fn encode(settings: &Settings, start_s: f64, running: Option<&Running
 }
 
 pub(crate) fn decode(bytes: &[u8]) -> Result<(Settings, f64, Option<Running>), StateError> {
-    if bytes.len() != LEN {
-        return Err(StateError::Length(bytes.len()));
-    }
-    let mut r = PayloadReader::new(bytes);
-    let version = r.u8()?;
-    if version != VERSION {
-        return Err(StateError::Version(version));
-    }
+    let mut r = PayloadReader::fixed_image(bytes, LEN, VERSION)?;
     let mut f = [0.0; 8];
     r.fill(&mut f)?;
     let shape = r.i32()?;

@@ -8,7 +8,7 @@ use crate::initial::TrimInfo;
 use crate::outputs::{Published, N_REAL_OUTPUTS};
 use crate::settings::{InputValues, Parameters, WindInput, N_REAL_PARAMETERS};
 use crate::stepping::Running;
-use fmi2::payload::{PayloadError, PayloadReader, PayloadWriter};
+use fmi2::payload::{ImageError, PayloadError, PayloadReader, PayloadWriter};
 use uh60::vehicle::{AccelEstimate, BladeKind, VehicleState};
 use uh60::Sticks;
 use uh60::Vec3;
@@ -33,10 +33,8 @@ pub const LEN: usize = 1 + 8 * N_F64 + 9 + 3 * 4;
 
 #[derive(Debug, thiserror::Error)]
 pub enum StateError {
-    #[error("SpanMorphUH60 state: expected {LEN} bytes, got {0}")]
-    Length(usize),
-    #[error("SpanMorphUH60 state: unknown format version {0}")]
-    Version(u8),
+    #[error("SpanMorphUH60 state: {0}")]
+    Image(#[from] ImageError),
     #[error("SpanMorphUH60 state: {0}")]
     Payload(#[from] PayloadError),
     #[error("SpanMorphUH60 state: rotor.blade {0} names no blade")]
@@ -111,14 +109,7 @@ fn vec3(r: &mut PayloadReader) -> Result<Vec3, PayloadError> {
 }
 
 pub fn decode(bytes: &[u8]) -> Result<Image, StateError> {
-    if bytes.len() != LEN {
-        return Err(StateError::Length(bytes.len()));
-    }
-    let mut r = PayloadReader::new(bytes);
-    let version = r.u8()?;
-    if version != VERSION {
-        return Err(StateError::Version(version));
-    }
+    let mut r = PayloadReader::fixed_image(bytes, LEN, VERSION)?;
     // Every stored number but the published outputs is finite (a state that is not ends its
     // step first), so a non-finite one is a corrupt image.
     let mut p = [0.0; N_REAL_PARAMETERS];

@@ -6,7 +6,7 @@
 
 use crate::settings::{Inputs, Settings, N_REAL_PARAMETERS};
 use crate::{Running, N_OUTPUTS};
-use fmi2::payload::{PayloadError, PayloadReader, PayloadWriter};
+use fmi2::payload::{ImageError, PayloadError, PayloadReader, PayloadWriter};
 use turbulence::{DrydenState, Field, FieldParts, NoiseParts};
 
 const VERSION: u8 = 2;
@@ -19,10 +19,8 @@ const LEN: usize = 1 + 8 * N_F64 + 3 * 4 + 1 + 32 + 8 + 16;
 
 #[derive(Debug, thiserror::Error)]
 pub(crate) enum StateError {
-    #[error("Turbulence state: expected {LEN} bytes, got {0}")]
-    Length(usize),
-    #[error("Turbulence state: unknown format version {0}")]
-    Version(u8),
+    #[error("Turbulence state: {0}")]
+    Image(#[from] ImageError),
     #[error("Turbulence state: {0}")]
     Payload(#[from] PayloadError),
     #[error("Turbulence state: {0}")]
@@ -67,14 +65,7 @@ pub(crate) fn encode(settings: &Settings, inputs: &Inputs, running: Option<&Runn
 }
 
 pub(crate) fn decode(bytes: &[u8]) -> Result<(Settings, Inputs, Option<Running>), StateError> {
-    if bytes.len() != LEN {
-        return Err(StateError::Length(bytes.len()));
-    }
-    let mut r = PayloadReader::new(bytes);
-    let version = r.u8()?;
-    if version != VERSION {
-        return Err(StateError::Version(version));
-    }
+    let mut r = PayloadReader::fixed_image(bytes, LEN, VERSION)?;
     let mut reals = [0.0; N_REAL_PARAMETERS];
     r.fill(&mut reals)?;
     let mut inputs = [0.0; 2];
