@@ -47,6 +47,25 @@ impl ModelError {
             ModelError::Warning(m) | ModelError::Discard(m) | ModelError::Error(m) => m,
         }
     }
+
+    /// fmi2Error with the text of `e` (for `map_err` of a library's error).
+    pub fn error(e: impl std::fmt::Display) -> Self {
+        ModelError::Error(e.to_string())
+    }
+
+    /// `value` if it is finite, else fmi2Error "`name` = `value` refused: not finite".
+    ///
+    /// # Errors
+    /// That refusal, for NaN and the infinities.
+    pub fn finite(name: &str, value: f64) -> Result<f64, ModelError> {
+        if value.is_finite() {
+            Ok(value)
+        } else {
+            Err(ModelError::Error(format!(
+                "{name} = {value} refused: not finite"
+            )))
+        }
+    }
 }
 
 impl From<String> for ModelError {

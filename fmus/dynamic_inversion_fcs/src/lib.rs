@@ -86,23 +86,9 @@ pub struct DynamicInversionFcs {
     running: Option<Running>,
 }
 
-fn error(e: FcsError) -> ModelError {
-    ModelError::Error(e.to_string())
-}
-
-fn finite(name: &str, value: f64) -> Result<f64, ModelError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(ModelError::Error(format!(
-            "{name} = {value} refused: not finite"
-        )))
-    }
-}
-
 /// Options with the structural choices resolved from the parameters.
 pub(crate) fn options_of(s: &Settings) -> Result<fcs::Options, ModelError> {
-    let heave = HeaveCompensator::try_from(s.heave_compensator).map_err(error)?;
+    let heave = HeaveCompensator::try_from(s.heave_compensator).map_err(ModelError::error)?;
     Ok(fcs::Options { heave, ..s.options })
 }
 
@@ -290,7 +276,7 @@ impl Model for DynamicInversionFcs {
 
     fn set_real(&mut self, r: u32, value: f64, log: &Logger) -> Result<(), ModelError> {
         let name = name_of(r);
-        let value = finite(name, value)?;
+        let value = ModelError::finite(name, value)?;
         let input = VARIABLES
             .iter()
             .any(|v| v.vr == r && v.causality == fmi2::Causality::Input);
@@ -312,7 +298,7 @@ impl Model for DynamicInversionFcs {
                 if let Some(p) = self.real_field_mut(r) {
                     *p = old;
                 }
-                return Err(error(e));
+                return Err(ModelError::error(e));
             }
             log.debug(&format!("{name} = {value} applied from the next step"));
         }
@@ -332,7 +318,7 @@ impl Model for DynamicInversionFcs {
     fn set_integer(&mut self, r: u32, value: i32, _log: &Logger) -> Result<(), ModelError> {
         match r {
             vr::HEAVE_COMPENSATOR => {
-                HeaveCompensator::try_from(value).map_err(error)?;
+                HeaveCompensator::try_from(value).map_err(ModelError::error)?;
             }
             vr::MODEL_INVERSION => {
                 ModelChoice::try_from(value)?;
@@ -399,7 +385,7 @@ impl Model for DynamicInversionFcs {
             settle_trim_state(&mut self.inputs, &self.trim_state_given, log)?;
         }
         // Integrators and filters start at zero: the controller is new at every initialisation.
-        let output = controller.output(&self.inputs).map_err(error)?;
+        let output = controller.output(&self.inputs).map_err(ModelError::error)?;
         log.event(&format!(
             "inversion from '{}': {}; heave {:?}, outer loop {}",
             path.display(),
@@ -466,12 +452,12 @@ impl Model for DynamicInversionFcs {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
-        let (settings, inputs, given, running) =
-            state::decode(bytes).map_err(|e| ModelError::Error(e.to_string()))?;
-        self.settings = settings;
-        self.inputs = inputs;
-        self.trim_state_given = given;
-        self.running = running;
+        (
+            self.settings,
+            self.inputs,
+            self.trim_state_given,
+            self.running,
+        ) = state::decode(bytes).map_err(ModelError::error)?;
         Ok(())
     }
 }

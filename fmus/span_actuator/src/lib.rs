@@ -111,18 +111,8 @@ impl SpanActuator {
             None => self
                 .initial_state()
                 .map(|(r, _)| r)
-                .map_err(|e| ModelError::Error(e.to_string())),
+                .map_err(ModelError::error),
         }
-    }
-}
-
-fn finite(name: &str, value: f64) -> Result<f64, ModelError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(ModelError::Error(format!(
-            "{name} = {value} refused: not finite"
-        )))
     }
 }
 
@@ -171,13 +161,13 @@ impl Model for SpanActuator {
     }
 
     fn set_real(&mut self, vr: u32, value: f64, _log: &Logger) -> Result<(), ModelError> {
-        let value = finite(name_of(vr), value)?;
+        let value = ModelError::finite(name_of(vr), value)?;
         if vr == vr::LIMITS_RATE {
             // Tunable: while running, the new limit applies from the next step on.
             let s = &self.settings;
             if let Some(r) = &mut self.running {
                 r.limits = Limits::new(value, s.min_radius_m, s.max_radius_m)
-                    .map_err(|e| ModelError::Error(e.to_string()))?;
+                    .map_err(ModelError::error)?;
             }
         }
         self.write_real(vr, value)
@@ -190,7 +180,7 @@ impl Model for SpanActuator {
 
     fn set_integer(&mut self, vr: u32, value: i32, _log: &Logger) -> Result<(), ModelError> {
         if vr == vr::PROFILE_SHAPE {
-            Shape::try_from(value).map_err(|e| ModelError::Error(e.to_string()))?;
+            Shape::try_from(value).map_err(ModelError::error)?;
         }
         self.write_integer(vr, value)
     }
@@ -210,14 +200,12 @@ impl Model for SpanActuator {
         _stop_time: Option<f64>,
         _log: &Logger,
     ) -> Result<(), ModelError> {
-        self.experiment_start_s = finite("start time", start_time)?;
+        self.experiment_start_s = ModelError::finite("start time", start_time)?;
         Ok(())
     }
 
     fn exit_initialization(&mut self, log: &Logger) -> Result<(), ModelError> {
-        let (running, report) = self
-            .initial_state()
-            .map_err(|e| ModelError::Error(e.to_string()))?;
+        let (running, report) = self.initial_state().map_err(ModelError::error)?;
         log_report(report, &running, self.experiment_start_s, log);
         log.debug(&format!(
             "initialised: radius {} m at t = {} s",
@@ -259,11 +247,8 @@ impl Model for SpanActuator {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
-        let (settings, start, running) =
-            state::decode(bytes).map_err(|e| ModelError::Error(e.to_string()))?;
-        self.settings = settings;
-        self.experiment_start_s = start;
-        self.running = running;
+        (self.settings, self.experiment_start_s, self.running) =
+            state::decode(bytes).map_err(ModelError::error)?;
         Ok(())
     }
 }

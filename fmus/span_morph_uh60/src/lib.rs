@@ -373,7 +373,7 @@ impl<R: Plant> Model for Uh60Fmu<R> {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
-        let image = state::decode(bytes).map_err(|e| ModelError::Error(e.to_string()))?;
+        let image = state::decode(bytes).map_err(ModelError::error)?;
         let run = match image.running {
             Some((running, trim)) => {
                 // Rebuilt from the parameters (the vehicle is a pure function of them), unless

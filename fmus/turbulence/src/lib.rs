@@ -58,13 +58,13 @@ impl Turbulence {
             self.settings.seed,
         )
         .ramped_in(self.settings.ramp_s)
-        .map_err(|e| ModelError::Error(e.to_string()))
+        .map_err(ModelError::error)
     }
 
     fn publish(&self, field: &Field) -> Result<[f64; N_OUTPUTS], ModelError> {
         let sample = field
             .sample(self.inputs.heading_rad)
-            .map_err(|e| ModelError::Error(e.to_string()))?;
+            .map_err(ModelError::error)?;
         Ok(published(
             &sample,
             field.gust().speed_at(field.gust_distance_m()),
@@ -165,7 +165,7 @@ impl Model for Turbulence {
         let stepped = r
             .field
             .step(t, h, self.inputs.airspeed_m_per_s)
-            .map_err(|e| ModelError::Error(e.to_string()))
+            .map_err(ModelError::error)
             .and_then(|()| self.publish(&r.field));
         let outcome = match stepped {
             Ok(p) => {
@@ -192,11 +192,8 @@ impl Model for Turbulence {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
-        let (settings, inputs, running) =
-            state::decode(bytes).map_err(|e| ModelError::Error(e.to_string()))?;
-        self.settings = settings;
-        self.inputs = inputs;
-        self.running = running;
+        (self.settings, self.inputs, self.running) =
+            state::decode(bytes).map_err(ModelError::error)?;
         Ok(())
     }
 }

@@ -124,7 +124,7 @@ impl Settings {
             Some(level) => mil_f_8785c(level, self.altitude_m, wind),
             None => DrydenParameters::new(self.sigma_m_per_s, self.length_m),
         };
-        p.map_err(|e| ModelError::Error(e.to_string()))
+        p.map_err(ModelError::error)
     }
 
     /// The gust.
@@ -141,7 +141,7 @@ impl Settings {
                     axis,
                 )
             })
-            .map_err(|e| ModelError::Error(e.to_string()))
+            .map_err(ModelError::error)
     }
 
     /// The Real parameters in a fixed order (state bytes).
