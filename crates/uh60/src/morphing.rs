@@ -92,6 +92,12 @@ pub struct BladeProperties {
     pub flap_inertia_kg_m2: f64,
     /// Polar inertia of one blade about the shaft, kg m^2.
     pub polar_inertia_kg_m2: f64,
+    /// Mass of the parts that move with the span (the sliding section with its hidden extension
+    /// and root shoe), kg; zero for the baseline blade. They slide along the blade at R_dot.
+    pub sliding_mass_kg: f64,
+    /// First mass moment of those parts about the flap hinge at this span, kg m (their share of
+    /// [`Self::first_moment_kg_m`]; d/dR of the flap inertia is twice it).
+    pub sliding_first_moment_kg_m: f64,
 }
 
 /// Chord, built-in twist and airfoil mix of the blade section at one radius.
@@ -154,6 +160,8 @@ impl MassGroup {
             first_moment_kg_m: self.s,
             flap_inertia_kg_m2: self.i,
             polar_inertia_kg_m2: self.i + 2.0 * hinge * self.s + hinge * hinge * self.m,
+            sliding_mass_kg: 0.0,
+            sliding_first_moment_kg_m: 0.0,
         }
     }
 }
@@ -587,9 +595,12 @@ impl MorphingBlade {
     #[must_use]
     pub fn properties(&self, radius_m: f64) -> BladeProperties {
         let (r, _) = self.clamp_radius(radius_m);
-        self.fixed
-            .plus(self.moving.shifted(r - self.baseline_radius_m))
-            .properties(self.hinge_m)
+        let moving = self.moving.shifted(r - self.baseline_radius_m);
+        BladeProperties {
+            sliding_mass_kg: moving.m,
+            sliding_first_moment_kg_m: moving.s,
+            ..self.fixed.plus(moving).properties(self.hinge_m)
+        }
     }
 
     /// Mass properties of the baseline (non-morphing) blade: the integrals of the Davis table.

@@ -45,6 +45,10 @@ pub struct BladeElements {
     pub w_sc1094r8: [f64; MAX_ELEMENTS],
     /// Share of the element's span inboard of the tip-loss radius B R.
     pub lift_fraction: [f64; MAX_ELEMENTS],
+    /// Share of the element's span on the sliding section (outboard of the junction), whose
+    /// material moves along the blade at R_dot while the span changes (0 on the fixed section and
+    /// everywhere on the baseline blade, 1 outboard of the junction).
+    pub sliding_share: [f64; MAX_ELEMENTS],
 }
 
 impl BladeElements {
@@ -69,11 +73,13 @@ impl BladeElements {
             tan_twist: [0.0; MAX_ELEMENTS],
             w_sc1094r8: [0.0; MAX_ELEMENTS],
             lift_fraction: [0.0; MAX_ELEMENTS],
+            sliding_share: [0.0; MAX_ELEMENTS],
         };
         let r0 = blade.root_cutout_m();
         let e = hinge_m;
         let area_step = (radius_m * radius_m - r0 * r0) / n as f64;
         let r_lift = tip_loss_factor * radius_m;
+        let junction = blade.junction_m();
         let mut inner = r0;
         for i in 0..n {
             let outer = (r0 * r0 + (i + 1) as f64 * area_step).sqrt();
@@ -83,6 +89,8 @@ impl BladeElements {
             el.s_m[i] = rc - e;
             el.dr_m[i] = dr;
             el.lift_fraction[i] = ((r_lift - inner) / dr).clamp(0.0, 1.0);
+            // The material's motion is the blade's, whatever the aerodynamic layout.
+            el.sliding_share[i] = ((outer - junction) / dr).clamp(0.0, 1.0);
             match geometry {
                 BladeGeometry::Morphing => {
                     let sec = blade.section(rc, radius_m);

@@ -60,6 +60,7 @@ impl MainRotor {
             el.s_m[i] = r - e;
             el.dr_m[i] = 1.0;
             el.lift_fraction[i] = if r <= b_r { 1.0 } else { 0.0 };
+            el.sliding_share[i] = if r > blade.junction_m() { 1.0 } else { 0.0 };
             match self.config().geometry {
                 BladeGeometry::Morphing => {
                     let s = blade.section(r, radius);

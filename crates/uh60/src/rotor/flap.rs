@@ -20,6 +20,23 @@
 //! In hover without body motion this gives the classical
 //! `I beta_ddot = M_aero - S (e Omega^2 sin beta + g cos beta) - I Omega^2 sin beta cos beta`,
 //! nu_beta^2 = 1 + e S / I.
+//!
+//! While the span changes, the sliding section (mass m_sl, first moment S_sl about the hinge)
+//! moves outward along the blade at R_dot: its points are at `p(s) + d e_b` with `d_dot = R_dot`,
+//! and each of them has the extra acceleration
+//!
+//! `c = 2 R_dot (beta_dot e_n + Omega cos beta e_t + omega_h x e_b)`   (+ R_ddot e_b, left out)
+//!
+//! (the Coriolis acceleration of the radial motion in the turning blade: `d e_b/dt` in the shaft
+//! frame is `beta_dot e_n + Omega cos beta e_t`, and the shaft frame turns at omega_h), the same
+//! for every point of the section. It adds `- S_sl c.e_n = - 2 S_sl R_dot (beta_dot - omega_h.e_t)`
+//! to the flap equation (the `-I_dot beta_dot` of `d/dt(I beta_dot)`, with
+//! `I_dot = 2 S_sl R_dot`, and the Coriolis of the sliding mass in the turning shaft frame) and
+//! `-(m_sl c)`, `-(e e_r x m_sl c + e_b x S_sl c)` to the hub loads: about the shaft the in-plane
+//! part `2 R_dot Omega cos beta (e m_sl + S_sl cos beta)` per blade, which is `dJ/dt Omega` (J
+//! the blade's polar inertia, `dJ/dR = 2 (e m_sl + S_sl)` unflapped) and opposes the rotation
+//! while extending. `R_ddot e_b` acts along the blade: no flap moment, and over the four blades
+//! its hub force cancels (the actuator's smooth profile gives at most 0.007 m/s^2, 30 s morph).
 
 use crate::loads::Vec3;
 
@@ -84,6 +101,10 @@ pub struct BladeMass {
     pub i_kg_m2: f64,
     /// Flap-hinge offset from the shaft, m.
     pub hinge_m: f64,
+    /// Mass of the parts sliding with the span, kg (zero for a fixed-span blade).
+    pub sliding_mass_kg: f64,
+    /// First moment of the sliding parts about the flap hinge, kg m.
+    pub sliding_s_kg_m: f64,
 }
 
 /// Specific-acceleration coefficients of the blade points: A(s) = a0 + s (a1_rest + beta_ddot e_n).
@@ -93,9 +114,13 @@ pub struct BladeAcceleration {
     pub a0: Vec3,
     /// Acceleration per metre along the blade, without the flap acceleration term, 1/s^2.
     pub a1_rest: Vec3,
+    /// Extra acceleration of every point of the sliding section while the span changes (the
+    /// Coriolis acceleration of its radial motion, module doc), m/s^2; `None` at a constant span.
+    pub sliding: Option<Vec3>,
 }
 
-/// Acceleration coefficients of a blade at (psi, beta, beta_dot) with the hub motion.
+/// Acceleration coefficients of a blade at (psi, beta, beta_dot) with the hub motion, the span
+/// changing at `radius_dot_m_per_s` (the sliding section's radial velocity along the blade).
 #[inline]
 #[must_use]
 pub fn blade_acceleration(
@@ -103,6 +128,7 @@ pub fn blade_acceleration(
     beta: f64,
     beta_dot: f64,
     hinge_m: f64,
+    radius_dot_m_per_s: f64,
     hub: &HubMotion,
 ) -> BladeAcceleration {
     let (sb, cb) = beta.sin_cos();
@@ -122,7 +148,14 @@ pub fn blade_acceleration(
     let a0 =
         hub.specific_force_h + a0_rel + w.cross(&v0) * 2.0 + wd.cross(&p0) + w.cross(&w.cross(&p0));
     let a1_rest = a1_rel + w.cross(&v1) * 2.0 + wd.cross(&p1) + w.cross(&w.cross(&p1));
-    BladeAcceleration { a0, a1_rest }
+    // The sliding section's radial velocity R_dot e_b: 2 R_dot (d e_b/dt + omega_h x e_b).
+    let sliding =
+        (radius_dot_m_per_s != 0.0).then(|| (v1 + w.cross(&f.e_b)) * (2.0 * radius_dot_m_per_s));
+    BladeAcceleration {
+        a0,
+        a1_rest,
+        sliding,
+    }
 }
 
 /// Flap acceleration from the hinge moments (aerodynamic and stop), rad/s^2.
@@ -134,8 +167,12 @@ pub fn flap_acceleration(
     mass: &BladeMass,
     hinge_moment_nm: f64,
 ) -> f64 {
-    (hinge_moment_nm - mass.s_kg_m * acc.a0.dot(&f.e_n) - mass.i_kg_m2 * acc.a1_rest.dot(&f.e_n))
-        / mass.i_kg_m2
+    let moment =
+        hinge_moment_nm - mass.s_kg_m * acc.a0.dot(&f.e_n) - mass.i_kg_m2 * acc.a1_rest.dot(&f.e_n);
+    match acc.sliding {
+        None => moment / mass.i_kg_m2,
+        Some(c) => (moment - mass.sliding_s_kg_m * c.dot(&f.e_n)) / mass.i_kg_m2,
+    }
 }
 
 /// Inertial force and moment (about the hub centre) of the blade on the hub, shaft axes.
@@ -148,8 +185,12 @@ pub fn inertial_hub_loads(
     beta_ddot: f64,
 ) -> (Vec3, Vec3) {
     let a1 = acc.a1_rest + f.e_n * beta_ddot;
-    let lin = acc.a0 * mass.mass_kg + a1 * mass.s_kg_m;
-    let ang = acc.a0 * mass.s_kg_m + a1 * mass.i_kg_m2;
+    let mut lin = acc.a0 * mass.mass_kg + a1 * mass.s_kg_m;
+    let mut ang = acc.a0 * mass.s_kg_m + a1 * mass.i_kg_m2;
+    if let Some(c) = acc.sliding {
+        lin += c * mass.sliding_mass_kg;
+        ang += c * mass.sliding_s_kg_m;
+    }
     let force = -lin;
     let moment = -((f.e_r * mass.hinge_m).cross(&lin) + f.e_b.cross(&ang));
     (force, moment)
@@ -201,6 +242,8 @@ mod tests {
             s_kg_m: 390.0,
             i_kg_m2: 2050.0,
             hinge_m: e,
+            sliding_mass_kg: 0.0,
+            sliding_s_kg_m: 0.0,
         };
         let hub = HubMotion {
             omega_h: Vec3::zeros(),
@@ -211,7 +254,7 @@ mod tests {
         };
         for &(psi, beta) in &[(0.3, 0.05), (2.0, -0.02), (4.5, 0.1)] {
             let f = BladeFrame::new(psi, beta);
-            let acc = blade_acceleration(&f, beta, 0.0, e, &hub);
+            let acc = blade_acceleration(&f, beta, 0.0, e, 0.0, &hub);
             let bdd = flap_acceleration(&f, &acc, &mass, 0.0);
             let expected = (-mass.s_kg_m * (e * om * om * beta.sin() + g * beta.cos())
                 - mass.i_kg_m2 * om * om * beta.sin() * beta.cos())
@@ -229,6 +272,8 @@ mod tests {
             s_kg_m: 390.0,
             i_kg_m2: 2050.0,
             hinge_m: 0.381,
+            sliding_mass_kg: 0.0,
+            sliding_s_kg_m: 0.0,
         };
         let hub = HubMotion {
             omega_h: Vec3::zeros(),
@@ -238,7 +283,7 @@ mod tests {
             omega_rotor_dot: 0.0,
         };
         let f = BladeFrame::new(1.0, 0.0);
-        let acc = blade_acceleration(&f, 0.0, 0.0, mass.hinge_m, &hub);
+        let acc = blade_acceleration(&f, 0.0, 0.0, mass.hinge_m, 0.0, &hub);
         let bdd = flap_acceleration(&f, &acc, &mass, 0.0);
         let (force, _) = inertial_hub_loads(&f, &acc, &mass, bdd);
         let cf = (mass.mass_kg * mass.hinge_m + mass.s_kg_m) * om * om;
@@ -257,6 +302,8 @@ mod tests {
             s_kg_m: 390.0,
             i_kg_m2: 2050.0,
             hinge_m: 0.0,
+            sliding_mass_kg: 0.0,
+            sliding_s_kg_m: 0.0,
         };
         let p = -0.15;
         let hub = HubMotion {
@@ -268,7 +315,7 @@ mod tests {
         };
         for &psi in &[0.0, 1.0, 2.5, 4.0] {
             let f = BladeFrame::new(psi, 0.0);
-            let acc = blade_acceleration(&f, 0.0, 0.0, 0.0, &hub);
+            let acc = blade_acceleration(&f, 0.0, 0.0, 0.0, 0.0, &hub);
             let bdd = flap_acceleration(&f, &acc, &mass, 0.0);
             let expected = 2.0 * om * (p * f64::cos(psi) - q * f64::sin(psi));
             assert!(

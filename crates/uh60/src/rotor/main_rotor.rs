@@ -313,11 +313,14 @@ impl MainRotor {
                 let m = mass_per_m * l;
                 let s = mass_per_m * l * l / 2.0;
                 let i = mass_per_m * l * l * l / 3.0;
+                // No sliding section: this model's radius rate moves no mass.
                 BladeProperties {
                     mass_kg: m,
                     first_moment_kg_m: s,
                     flap_inertia_kg_m2: i,
                     polar_inertia_kg_m2: i + 2.0 * e * s + e * e * m,
+                    sliding_mass_kg: 0.0,
+                    sliding_first_moment_kg_m: 0.0,
                 }
             }
         }
@@ -404,6 +407,8 @@ impl MainRotor {
             s_kg_m: props.first_moment_kg_m,
             i_kg_m2: props.flap_inertia_kg_m2,
             hinge_m: self.hinge_m(),
+            sliding_mass_kg: props.sliding_mass_kg,
+            sliding_s_kg_m: props.sliding_first_moment_kg_m,
         };
         // Normalisations need a turning rotor; a stopped rotor is evaluated as barely turning.
         let omega = u.omega_rad_per_s;
@@ -418,6 +423,12 @@ impl MainRotor {
         let v_hub_h = self.to_shaft(&u.hub_velocity_body_m_per_s);
         Prepared {
             radius_m,
+            // A radius held at a limit does not move.
+            radius_dot_m_per_s: if radius_clamped {
+                0.0
+            } else {
+                u.radius_dot_m_per_s
+            },
             radius_clamped,
             elements,
             mass,
@@ -458,7 +469,10 @@ impl MainRotor {
         let v = vb0 + vb1 * s;
         let u_t = v.dot(&f.e_t);
         let u_n = v.dot(&f.e_n) + v_i * cb;
-        let u_r = v.dot(&f.e_b) + v_i * sb;
+        let mut u_r = v.dot(&f.e_b) + v_i * sb;
+        if let Some(slide) = pre.sliding_velocity_m_per_s(i) {
+            u_r += slide;
+        }
         let sec = ElementSection {
             // tan(theta_b + twist) by the addition theorem.
             tan_theta: (tan_theta_b + el.tan_twist[i]) / (1.0 - tan_theta_b * el.tan_twist[i]),
@@ -555,7 +569,10 @@ impl MainRotor {
             let v = vb0.add(&vb1.scale(s));
             let u_t = v.dot(&e_t);
             let u_n = v.dot(&e_n) + v_i * cb;
-            let u_r = v.dot(&e_b) + v_i * sb;
+            let mut u_r = v.dot(&e_b) + v_i * sb;
+            if let Some(slide) = pre.sliding_velocity_m_per_s(i) {
+                u_r += F4::splat(slide);
+            }
             let tw = F4::splat(el.tan_twist[i]);
             let sec = ElementSection4 {
                 // tan(theta_b + twist) by the addition theorem.
@@ -593,7 +610,7 @@ impl MainRotor {
         let hinge_moment = hinge_moment.to_array();
         for k in 0..4 {
             let (f, beta, beta_dot) = (&frames[k], x.beta[k], x.beta_dot[k]);
-            let acc = blade_acceleration(f, beta, beta_dot, e, &pre.hub);
+            let acc = blade_acceleration(f, beta, beta_dot, e, pre.radius_dot_m_per_s, &pre.hub);
             let (m_stop, hit) = self
                 .config
                 .flap_stops
@@ -724,6 +741,8 @@ pub fn wrap_azimuth(psi: f64) -> f64 {
 #[derive(Debug, Clone)]
 pub(crate) struct Prepared {
     pub radius_m: f64,
+    /// Rate of the radius, m/s: the sliding section's velocity along the blade.
+    pub radius_dot_m_per_s: f64,
     pub radius_clamped: bool,
     pub elements: Arc<BladeElements>,
     pub mass: BladeMass,
@@ -733,4 +752,16 @@ pub(crate) struct Prepared {
     /// 1 / radius_m (the induced-velocity distribution is linear in r / R).
     pub inv_radius_per_m: f64,
     pub air: ElementAir,
+}
+
+impl Prepared {
+    /// Radial velocity (m/s, outward along the blade) of element `i`'s material while the span
+    /// changes: R_dot on the sliding section, zero on the fixed one, R_dot times the sliding share
+    /// of an element across the junction; `None` at a constant span (the loads are then those of
+    /// a fixed blade, bit for bit).
+    #[inline]
+    pub fn sliding_velocity_m_per_s(&self, i: usize) -> Option<f64> {
+        (self.radius_dot_m_per_s != 0.0)
+            .then(|| self.radius_dot_m_per_s * self.elements.sliding_share[i])
+    }
 }
