@@ -144,9 +144,9 @@ fn flap_equation_carries_the_rate_of_the_flap_inertia() {
         let i_dot = (flap_i(r + h) - flap_i(r - h)) / (2.0 * h) * r_dot;
         // Body rates in shaft axes: x_h = cos(tilt) p (r = 0), y_h = q.
         let w_t = [q, ct * p, -q, -ct * p];
-        for k in 0..4 {
+        for (k, w_t) in w_t.iter().enumerate() {
             let extra = moving.state_dot.beta_dot[k] - still.state_dot.beta_dot[k];
-            let expected = -i_dot * (x.beta_dot[k] - w_t[k]) / i_beta;
+            let expected = -i_dot * (x.beta_dot[k] - w_t) / i_beta;
             eprintln!("blade {k}: {extra:.6e} vs {expected:.6e} rad/s^2");
             // 1e-9: I(R) is quadratic (exact central difference); the difference of two flap
             // accelerations of ~1e0 rad/s^2 leaves ~1e-15 of round-off against ~1e-3.
