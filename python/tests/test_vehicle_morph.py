@@ -5,7 +5,15 @@ The ramp runs over 10 s from t = 0.5 s (the scenarios use 60 s; faster here so t
 shows within a short run; the rotor is quasi-steady on either time scale). With
 `engine.enabled = false` the rotor speed is held (an ideal governor), which isolates the
 aerodynamic effect of the span; with the engine integrated and no governor, the rotor speed
-follows the drive train's angular momentum instead."""
+follows the drive train's angular momentum instead.
+
+The governor holds the shaft's speed against the airframe, and nothing holds the airframe in yaw:
+the sliding section's Coriolis torque (dJ/dt Omega, about 9-10 kN m on this fast ramp) yaws it,
+nose left while retracting and nose right while extending (about 4-10 deg/s within 2 s). The
+rotor turns counter-clockwise seen from above, so the blades move through the air at
+Omega - r (r the body yaw rate, positive nose right). Where a test compares the span's
+aerodynamic effect with a closed form it takes that speed out with the closed form's own power of
+the blade speed (`air_speed_ratio`)."""
 
 from __future__ import annotations
 
@@ -19,7 +27,7 @@ R0_FT = 26.8
 RAMP_S = (0.5, 10.5)
 H_S = 0.01
 NAMES = ["altitude", "groundSpeed.vertical", "rotor.thrust", "rotor.torque", "rotor.omega",
-         "rotor.power.induced", "rotor.power.profile", "rotor.radiusActual"]  # fmt: skip
+         "rotor.power.induced", "rotor.power.profile", "rotor.radiusActual", "body.r"]  # fmt: skip
 
 
 def radius_m(t: float, r_end_ft: float) -> float:
@@ -53,13 +61,27 @@ def at(run: dict, name: str, t: float) -> float:
     return float(run[name][round(t / H_S)])
 
 
+def air_speed_ratio(run: dict, t: float) -> float:
+    """The blades' speed through the air at t over the start's: (Omega - r) / (Omega0 - r0)."""
+    return (at(run, "rotor.omega", t) - at(run, "body.r", t)) / (
+        run["rotor.omega"][0] - run["body.r"][0]
+    )
+
+
 def test_retraction_loses_thrust_and_the_aircraft_descends(held) -> None:
     r = held[22.8]
     t0 = r["rotor.thrust"][0]
-    assert at(r, "rotor.thrust", 1.0) < t0 and at(r, "rotor.thrust", 2.0) < t0
-    # Descends: 0.41 m measured after 3 s; a climb or a hold would be a sign error.
-    assert at(r, "altitude", 3.0) < r["altitude"][0] - 0.1
-    assert at(r, "groundSpeed.vertical", 3.0) < 0.0
+    # At a fixed collective and inflow ratio the thrust goes as the blade speed squared: the
+    # thrust the span gives at the trim's blade speed (the yaw from the sliding section's torque
+    # raises the blade speed by 0.3 % at 1 s and 0.55 % at 2 s).
+    for t in (1.0, 2.0):
+        assert at(r, "rotor.thrust", t) / air_speed_ratio(r, t) ** 2 < t0, t
+    # Starts to descend: 0.040 m below the trim and sinking at 0.058 m/s at 2 s (measured); a
+    # climb or a hold would be a sign error. Not later: by 2 s the airframe yaws at 8.5 deg/s
+    # (module doc), the sideslip that builds with it changes the frozen-stick aircraft's response
+    # (it climbs from 3.5 s), so what follows is no longer the span's effect alone.
+    assert at(r, "altitude", 2.0) < r["altitude"][0] - 0.02
+    assert at(r, "groundSpeed.vertical", 2.0) < 0.0
 
 
 def test_extension_loses_less_thrust_initially(held) -> None:
@@ -80,9 +102,12 @@ def test_profile_power_scales_as_radius_to_the_fourth(held, r_end_ft: float) -> 
     # [3, 5] allows for the sliding section's smaller chord and the section drag changing with
     # the local angle of attack and Mach number; a wrong power or radius wiring falls far
     # outside (R^2 or R^3 scaling from a missing tip-speed or area term).
+    # Omega in the closed form is the blades' speed through the air, the shaft's less the
+    # airframe's yaw rate (module doc): its cube is taken out before the radius exponent.
     r = held[r_end_ft]
     t = 1.0
-    exponent = math.log(at(r, "rotor.power.profile", t) / r["rotor.power.profile"][0]) / math.log(
+    power_ratio = at(r, "rotor.power.profile", t) / r["rotor.power.profile"][0]
+    exponent = math.log(power_ratio / air_speed_ratio(r, t) ** 3) / math.log(
         at(r, "rotor.radiusActual", t) / r["rotor.radiusActual"][0]
     )
     assert 3.0 < exponent < 5.0, exponent
